@@ -33,9 +33,12 @@ find_library(CSV_LIB NAMES csv REQUIRED)   # libcsv-dev ships no .pc file
 find_library(M_LIB m)
 
 # ---- the library: physics and numerics, never prints -------------------
+# one source of the version: project() above -> drawbar_version.h
+configure_file(${PROJECT_SOURCE_DIR}/include/drawbar_version.h.in
+               ${PROJECT_BINARY_DIR}/include/drawbar_version.h @ONLY)
 file(GLOB DRAWBAR_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
 add_library(drawbar STATIC ${DRAWBAR_SRC})
-target_include_directories(drawbar PUBLIC ${PROJECT_SOURCE_DIR}/include
+target_include_directories(drawbar PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
                                    PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(drawbar PUBLIC PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C ${M_LIB})
 

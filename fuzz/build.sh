@@ -16,9 +16,18 @@ mkdir -p "$out/obj"
 out=$(cd "$out" && pwd)
 export CC=${CC:-clang}
 
+# drawbar_version.h, as CMake's configure_file makes it (version from the
+# project() line of CMakeLists.txt)
+ver=$(sed -n 's/^project(drawbar VERSION \([0-9.]*\).*/\1/p' "$root/CMakeLists.txt")
+mkdir -p "$out/include"
+IFS=. read -r vmaj vmin vpat <<<"$ver"
+sed -e "s/@PROJECT_VERSION_MAJOR@/$vmaj/" -e "s/@PROJECT_VERSION_MINOR@/$vmin/" \
+    -e "s/@PROJECT_VERSION_PATCH@/$vpat/" -e "s/@PROJECT_VERSION@/$ver/" \
+    "$root/include/drawbar_version.h.in" > "$out/include/drawbar_version.h"
+
 export FUZZ_CFLAGS="-std=c11 -g -O1 -Wall -Wextra -Werror -ffp-contract=off -fopenmp
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -I$root/include -I$root/src -I$root/cli $(pkg-config --cflags inih cminpack lapacke)"
+    -I$root/include -I$out/include -I$root/src -I$root/cli $(pkg-config --cflags inih cminpack lapacke)"
 libs="$(pkg-config --libs inih cminpack lapacke) -lcsv -lm"
 
 # The CLI files the targets need: the readers and what they call.

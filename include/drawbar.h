@@ -33,7 +33,15 @@
 extern "C" {
 #endif
 
-#define DRAWBAR_VERSION "0.1.0"
+#include "drawbar_version.h" /* DRAWBAR_VERSION, _MAJOR, _MINOR, _PATCH, _NUMBER */
+
+/* DRAWBAR_API marks the functions the shared library exports; the library
+ * is built with -fvisibility=hidden, so nothing else is visible outside. */
+#if defined(__GNUC__) && __GNUC__ >= 4
+#define DRAWBAR_API __attribute__((visibility("default")))
+#else
+#define DRAWBAR_API
+#endif
 
 /* Standard acceleration of gravity, used to convert mass (kg) to weight (N). */
 #define DRAWBAR_G 9.80665
@@ -56,10 +64,47 @@ enum drawbar_status {
 
 /* A short English description of a status code ("no equilibrium: ...").
  * Never NULL; unknown codes give "unknown status". */
-const char *drawbar_strerror(int status);
+DRAWBAR_API const char *drawbar_strerror(int status);
 
 /* The library version string, DRAWBAR_VERSION of the build. */
-const char *drawbar_version(void);
+DRAWBAR_API const char *drawbar_version(void);
+
+/* ------------------------------------------------------------------------ */
+/* Error reports                                                             */
+/* ------------------------------------------------------------------------ */
+
+/*
+ * What went wrong with an input, filled by every call that can fail on user
+ * input (readers, checks, solves, studies, calibration, field calls) when
+ * the caller passes one (a NULL report is always allowed).  The caller owns
+ * it; initialise it with drawbar_error_init() (or DRAWBAR_ERROR_INIT).  On
+ * success a call leaves the report as it was; on failure it overwrites it.
+ *
+ * message is the complete sentence, ready to print, in the CLI's form
+ *   FILE:LINE: KEY: 'VALUE' is ... (what would be valid)
+ * with the parts that do not apply left out; the other fields hold the parts
+ * on their own for a front end that lays them out differently.  Texts longer
+ * than a field are cut at a UTF-8 character boundary.
+ */
+#define DRAWBAR_ERROR_FILE_MAX 1024
+#define DRAWBAR_ERROR_KEY_MAX 128
+#define DRAWBAR_ERROR_VALUE_MAX 256
+#define DRAWBAR_ERROR_MESSAGE_MAX 2048
+
+typedef struct {
+    int status;                           /* enum drawbar_status; DRAWBAR_OK: no error */
+    char file[DRAWBAR_ERROR_FILE_MAX];    /* input file, "" when none (e.g. "--set" for
+                                             an override, "(memory)" for a buffer) */
+    int line;                             /* 1-based line in file, 0 when none */
+    char key[DRAWBAR_ERROR_KEY_MAX];      /* parameter, column or option, "" when none */
+    char value[DRAWBAR_ERROR_VALUE_MAX];  /* the offending value as given, "" when none */
+    char message[DRAWBAR_ERROR_MESSAGE_MAX]; /* the whole message */
+} drawbar_error;
+
+#define DRAWBAR_ERROR_INIT { DRAWBAR_OK, "", 0, "", "", "" }
+
+/* Clear a report (status DRAWBAR_OK, every text empty).  Accepts NULL. */
+DRAWBAR_API void drawbar_error_init(drawbar_error *err);
 
 /* ------------------------------------------------------------------------ */
 /* Parameter descriptors                                                     */
@@ -131,19 +176,19 @@ typedef struct {
 
 /* The soil parameter table (n, k_c, k_phi, c, phi, j_0, c_1, c_2, c_3 and
  * aliases); *count receives its length. */
-const drawbar_param *drawbar_soil_params(size_t *count);
+DRAWBAR_API const drawbar_param *drawbar_soil_params(size_t *count);
 
 /* Set / get one soil parameter by name (SI value).  Returns DRAWBAR_EUNKNOWN
  * for an unknown name and DRAWBAR_EINVAL for a value outside the table's
  * range (the soil is then unchanged). */
-int drawbar_soil_set(drawbar_soil *soil, const char *name, double value);
-int drawbar_soil_get(const drawbar_soil *soil, const char *name, double *value);
+DRAWBAR_API int drawbar_soil_set(drawbar_soil *soil, const char *name, double value);
+DRAWBAR_API int drawbar_soil_get(const drawbar_soil *soil, const char *name, double *value);
 
 /* Check a whole soil: every value finite and within range, and the
  * combinations the model needs (c_1 + c_2 < 1 so that theta_m < theta_1 up to
  * full slip).  On failure returns DRAWBAR_EINVAL and, when msg != NULL,
  * writes "field: what is wrong and what is allowed" into msg. */
-int drawbar_soil_check(const drawbar_soil *soil, char *msg, size_t msglen);
+DRAWBAR_API int drawbar_soil_check(const drawbar_soil *soil, char *msg, size_t msglen);
 
 /* Soil presets of the thesis: "lete-sand" (Table 2.1), "tilled-clayey-loam",
  * "tilled-loam", "untilled-loam" (Table 3.1), "light-tilled-loam"
@@ -158,10 +203,10 @@ typedef struct {
 } drawbar_soil_preset;
 
 /* The preset table; *count receives its length. */
-const drawbar_soil_preset *drawbar_soil_presets(size_t *count);
+DRAWBAR_API const drawbar_soil_preset *drawbar_soil_presets(size_t *count);
 
 /* Copy the preset called name into *soil.  DRAWBAR_EUNKNOWN if there is none. */
-int drawbar_soil_preset_get(const char *name, drawbar_soil *soil);
+DRAWBAR_API int drawbar_soil_preset_get(const char *name, drawbar_soil *soil);
 
 /* ------------------------------------------------------------------------ */
 /* Tractor (MODEL.md sections 2, 4, 7, 9)                                    */
@@ -230,23 +275,23 @@ enum drawbar_drive {
 
 /* The tractor parameter table (W, B, K_M, r_f, r_r, b_f, b_r, h, L, eta_tr,
  * tau_tr; aliases mass, front_axle_share, lead; derived K_W, tau_d, l1, l2). */
-const drawbar_param *drawbar_tractor_params(size_t *count);
+DRAWBAR_API const drawbar_param *drawbar_tractor_params(size_t *count);
 
 /* Set / get one tractor parameter by name, SI value (mass in kg).  Derived
  * and alias names are converted (see drawbar_param).  Returns
  * DRAWBAR_EUNKNOWN or DRAWBAR_EINVAL (tractor unchanged) on failure. */
-int drawbar_tractor_set(drawbar_tractor *t, const char *name, double value);
-int drawbar_tractor_get(const drawbar_tractor *t, const char *name, double *value);
+DRAWBAR_API int drawbar_tractor_set(drawbar_tractor *t, const char *name, double value);
+DRAWBAR_API int drawbar_tractor_get(const drawbar_tractor *t, const char *name, double *value);
 
 /* Check a whole tractor: every field finite and within its range, the hitch
  * below the top of the rear tyres (h < 2 r_r, so that the moment arm h - r_r
  * of (2.1) lies within the wheel), and a known drive mode.  Same message
  * convention as drawbar_soil_check. */
-int drawbar_tractor_check(const drawbar_tractor *t, char *msg, size_t msglen);
+DRAWBAR_API int drawbar_tractor_check(const drawbar_tractor *t, char *msg, size_t msglen);
 
 /* K_W = r_f / r_r and tau_d = (1 + L) / K_W of a tractor. */
-double drawbar_tractor_K_W(const drawbar_tractor *t);
-double drawbar_tractor_tau_d(const drawbar_tractor *t);
+DRAWBAR_API double drawbar_tractor_K_W(const drawbar_tractor *t);
+DRAWBAR_API double drawbar_tractor_tau_d(const drawbar_tractor *t);
 
 /* Tractor presets: "standard" (Table 2.2), "maxxum-115" (Table 2.4),
  * "t7-260" and its ballast settings "t7-260-front-closed",
@@ -262,8 +307,8 @@ typedef struct {
     drawbar_tractor tractor;
 } drawbar_tractor_preset;
 
-const drawbar_tractor_preset *drawbar_tractor_presets(size_t *count);
-int drawbar_tractor_preset_get(const char *name, drawbar_tractor *t);
+DRAWBAR_API const drawbar_tractor_preset *drawbar_tractor_presets(size_t *count);
+DRAWBAR_API int drawbar_tractor_preset_get(const char *name, drawbar_tractor *t);
 
 /* ------------------------------------------------------------------------ */
 /* Solver options and workspace                                              */
@@ -295,21 +340,21 @@ typedef struct {
 #define DRAWBAR_QUAD_MAX 256
 
 /* Fill *opts with the defaults above. */
-void drawbar_options_default(drawbar_options *opts);
+DRAWBAR_API void drawbar_options_default(drawbar_options *opts);
 
 /* A solver workspace (quadrature nodes, counters).  One per thread. */
 typedef struct drawbar_solver drawbar_solver;
 
 /* Allocate a workspace; opts == NULL means defaults.  Returns NULL when out
  * of memory or when opts is invalid (check with drawbar_options_check). */
-drawbar_solver *drawbar_solver_alloc(const drawbar_options *opts);
-void drawbar_solver_free(drawbar_solver *solver); /* accepts NULL */
-int drawbar_options_check(const drawbar_options *opts, char *msg, size_t msglen);
+DRAWBAR_API drawbar_solver *drawbar_solver_alloc(const drawbar_options *opts);
+DRAWBAR_API void drawbar_solver_free(drawbar_solver *solver); /* accepts NULL */
+DRAWBAR_API int drawbar_options_check(const drawbar_options *opts, char *msg, size_t msglen);
 
 /* Number of integrand (quadrature node) evaluations made by this workspace
  * since it was allocated or last reset; for benchmarks. */
-unsigned long long drawbar_solver_evaluations(const drawbar_solver *solver);
-void drawbar_solver_reset_counters(drawbar_solver *solver);
+DRAWBAR_API unsigned long long drawbar_solver_evaluations(const drawbar_solver *solver);
+DRAWBAR_API void drawbar_solver_reset_counters(drawbar_solver *solver);
 
 /* ------------------------------------------------------------------------ */
 /* One rigid wheel (MODEL.md section 3)                                      */
@@ -330,14 +375,14 @@ typedef struct {
 
 /* Integrate (2.10), (2.11) for one wheel of radius r and contact width b at
  * slip s (-1 < s <= 1) and entry angle theta_1 (0 < theta_1 < pi/2). */
-int drawbar_wheel_forces(drawbar_solver *solver, double r, double b,
+DRAWBAR_API int drawbar_wheel_forces(drawbar_solver *solver, double r, double b,
                          const drawbar_soil *soil, double s, double theta_1,
                          drawbar_wheel *out);
 
 /* Single-wheel test rig: find the entry angle at which the wheel carries
  * the vertical load V (N) at slip s, then fill *out.  DRAWBAR_ERANGE when no
  * entry angle below 90 degrees carries that load. */
-int drawbar_wheel_solve_load(drawbar_solver *solver, double r, double b,
+DRAWBAR_API int drawbar_wheel_solve_load(drawbar_solver *solver, double r, double b,
                              const drawbar_soil *soil, double s, double V,
                              drawbar_wheel *out);
 
@@ -402,7 +447,7 @@ typedef struct {
  * DRAWBAR_ENOCONV (no verified solution: *out is unspecified and must not
  * be used).
  */
-int drawbar_solve(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_solve(drawbar_solver *solver, const drawbar_tractor *t,
                   const drawbar_soil *soil_front, const drawbar_soil *soil_rear,
                   double F_DP, const drawbar_point *guess, drawbar_point *out);
 
@@ -410,7 +455,7 @@ int drawbar_solve(drawbar_solver *solver, const drawbar_tractor *t,
  * F_DP(slip) along the equilibrium.  The imposed slip is s_f in MFWD (s_r
  * follows from (2.8)) and s_r in 2WD (s_f of the towed wheels is solved
  * for); -1 < slip <= 1. */
-int drawbar_solve_slip(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_solve_slip(drawbar_solver *solver, const drawbar_tractor *t,
                        const drawbar_soil *soil_front,
                        const drawbar_soil *soil_rear, double s_f,
                        const drawbar_point *guess, drawbar_point *out);
@@ -423,7 +468,7 @@ int drawbar_solve_slip(drawbar_solver *solver, const drawbar_tractor *t,
  * equilibrium), the limit is the last pull with an equilibrium, found by
  * bisection on the slip; there V_f is ~0 (drawbar_front_unloaded says
  * so).  Returns DRAWBAR_OK, DRAWBAR_EINVAL or DRAWBAR_ENOCONV. */
-int drawbar_traction_limit(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_traction_limit(drawbar_solver *solver, const drawbar_tractor *t,
                            const drawbar_soil *soil_front,
                            const drawbar_soil *soil_rear, drawbar_point *out);
 
@@ -431,12 +476,12 @@ int drawbar_traction_limit(drawbar_solver *solver, const drawbar_tractor *t,
  * front axle -- V_f below 1e-3 of its static share W (1 - K_M) -- i.e. the
  * traction limit is set by the front axle lifting off rather than by the
  * tyres; else 0 (also for NULL arguments). */
-int drawbar_front_unloaded(const drawbar_tractor *t, const drawbar_point *p);
+DRAWBAR_API int drawbar_front_unloaded(const drawbar_tractor *t, const drawbar_point *p);
 
 /* Efficiencies (2.23), (2.27), (2.29) and the driveline identity of MODEL.md
  * section 5, from a point whose slips and axle forces are filled.  Used by
  * drawbar_solve; public so that users can check measured data. */
-void drawbar_efficiencies(const drawbar_tractor *t, drawbar_point *p);
+DRAWBAR_API void drawbar_efficiencies(const drawbar_tractor *t, drawbar_point *p);
 
 /* ------------------------------------------------------------------------ */
 /* Driveline and engine (MODEL.md section 6, (2.9), (2.22))                  */
@@ -457,7 +502,7 @@ typedef struct {
 /* Engine operating point for a solved point p, given either the engine speed
  * omega_e (rad/s, > 0) with v < 0, or the travel speed v (m/s, > 0) with
  * omega_e < 0.  Needs t->tau_tr > 0. */
-int drawbar_driveline(const drawbar_tractor *t, const drawbar_point *p,
+DRAWBAR_API int drawbar_driveline(const drawbar_tractor *t, const drawbar_point *p,
                       double omega_e, double v, drawbar_engine_point *out);
 
 /* ------------------------------------------------------------------------ */
@@ -482,13 +527,13 @@ typedef struct {
  * traction limit, sweet spot (a 1-D maximisation of eta_T over the pull,
  * to 1e-9 relative) and wind-up band.  info may be NULL.
  */
-int drawbar_curve(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_curve(drawbar_solver *solver, const drawbar_tractor *t,
                   const drawbar_soil *soil_front, const drawbar_soil *soil_rear,
                   int npoints, double F_max, drawbar_point *points,
                   drawbar_curve_info *info);
 
 /* The sweet operating spot alone (pull where eta_T peaks). */
-int drawbar_sweet_spot(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_sweet_spot(drawbar_solver *solver, const drawbar_tractor *t,
                        const drawbar_soil *soil_front,
                        const drawbar_soil *soil_rear, drawbar_point *out);
 
@@ -508,7 +553,7 @@ int drawbar_sweet_spot(drawbar_solver *solver, const drawbar_tractor *t,
  * of the parameter.  DRAWBAR_EINVAL at zero pull (eta_S undefined) or for
  * an unknown name.
  */
-int drawbar_gradient(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_gradient(drawbar_solver *solver, const drawbar_tractor *t,
                      const drawbar_soil *soil_front, const drawbar_soil *soil_rear,
                      const drawbar_point *p, int nparams,
                      const char *const *names, double *d_eta);
@@ -520,8 +565,8 @@ int drawbar_gradient(drawbar_solver *solver, const drawbar_tractor *t,
 /* Name of a wheel model ("wong-reece", "brixius", "wismer-luth", "zoz",
  * "schreiber"), NULL out of range; drawbar_wheel_model_index: the enum
  * value of a name, -1 when unknown. */
-const char *drawbar_wheel_model_name(int model);
-int drawbar_wheel_model_index(const char *name);
+DRAWBAR_API const char *drawbar_wheel_model_name(int model);
+DRAWBAR_API int drawbar_wheel_model_index(const char *name);
 
 /* The traction ratios of one empirical tyre at the mobility number N
  * (Brixius: B_n; Wismer-Luth and Zoz: C_n = CI b d / W) and slip s,
@@ -529,7 +574,7 @@ int drawbar_wheel_model_index(const char *name);
  * (net traction ratio) and *MR = R/W (motion resistance ratio, GT - NT).
  * Schreiber is not a function of a mobility number: use the features.
  * DRAWBAR_EINVAL for a bad model, N <= 0 or s < 0. */
-int drawbar_tyre_ratios(int model, double N, double s, double *GT,
+DRAWBAR_API int drawbar_tyre_ratios(int model, double N, double s, double *GT,
                         double *NT, double *MR);
 
 /* The flexible tyre of one axle (front: axle 0, rear: 1) of a tractor at
@@ -549,7 +594,7 @@ typedef struct {
     double flex_ratio; /* flexing resistance / wheel load, -               */
 } drawbar_flexible_tyre;
 
-int drawbar_flexible_tyre_info(const drawbar_tractor *t, const drawbar_soil *soil,
+DRAWBAR_API int drawbar_flexible_tyre_info(const drawbar_tractor *t, const drawbar_soil *soil,
                                int axle, drawbar_flexible_tyre *out);
 
 /* ---- calibration (MODEL.md section 8): declarations below this line ---- */
@@ -624,10 +669,10 @@ enum drawbar_calib_param {
 
 /* Name of parameter k ("c_1", "c_2", "n", "k_c", "k_phi", "c", "phi",
  * "j_0", "eta_tr"), NULL when k is out of range. */
-const char *drawbar_calib_param_name(int k);
+DRAWBAR_API const char *drawbar_calib_param_name(int k);
 
 /* Index of a parameter name, -1 when unknown. */
-int drawbar_calib_param_index(const char *name);
+DRAWBAR_API int drawbar_calib_param_index(const char *name);
 
 /* Measured channels.  Tractor tests: eta_T (-), s_f, s_r (-), K_T (-),
  * M_f, M_r (axle torques, N m).  Single-wheel tests: H (N), M (N m),
@@ -647,8 +692,8 @@ enum drawbar_channel {
 
 /* Name of channel ch ("eta_T", "s_f", "s_r", "K_T", "M_f", "M_r", "H",
  * "M", "z"), NULL out of range; drawbar_channel_index: -1 when unknown. */
-const char *drawbar_channel_name(int ch);
-int drawbar_channel_index(const char *name);
+DRAWBAR_API const char *drawbar_channel_name(int ch);
+DRAWBAR_API int drawbar_channel_index(const char *name);
 
 /* Bit mask of the channels of tractor tests (eta_T .. M_r) and of wheel
  * tests (H, M, z). */
@@ -704,7 +749,7 @@ typedef struct {
  * channel eta_T, automatic scales, 8 starts, and the physical bounds
  * c_1 0.05..0.8, c_2 0..0.6, n 0.3..2, k_c 1e3..1e8, k_phi 1e4..1e9,
  * c 0..200 kPa, phi 0.05..1.2 rad, j_0 1 mm..0.5 m, eta_tr 0.5..0.99. */
-void drawbar_calib_default(drawbar_calib_spec *spec);
+DRAWBAR_API void drawbar_calib_default(drawbar_calib_spec *spec);
 
 /* Check a spec: kind, tests, tractors, wheel size, observations (finite
  * inputs, test indices, at least one measured value per channel in use),
@@ -712,7 +757,7 @@ void drawbar_calib_default(drawbar_calib_spec *spec);
  * ranges with the start inside them, channels of the data's kind, more
  * residuals than fitted parameters.  DRAWBAR_EINVAL with
  * "what: why" in msg. */
-int drawbar_calib_check(const drawbar_calib_spec *spec, char *msg,
+DRAWBAR_API int drawbar_calib_check(const drawbar_calib_spec *spec, char *msg,
                         size_t msglen);
 
 /* Correlation above which two fitted parameters are reported as not
@@ -805,7 +850,7 @@ typedef struct {
  * msg), DRAWBAR_ENOMEM, or the status of the model at every start when no
  * start could be evaluated at all.
  */
-int drawbar_calib_fit(const drawbar_calib_spec *spec,
+DRAWBAR_API int drawbar_calib_fit(const drawbar_calib_spec *spec,
                       drawbar_calib_result *res, char *msg, size_t msglen);
 
 /*
@@ -813,12 +858,12 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
  * the tractors' own eta_tr (or spec->eta_tr when > 0), no fitting; the
  * standard errors and correlations are NaN and fit is 0.
  */
-int drawbar_calib_validate(const drawbar_calib_spec *spec,
+DRAWBAR_API int drawbar_calib_validate(const drawbar_calib_spec *spec,
                            drawbar_calib_result *res, char *msg,
                            size_t msglen);
 
 /* Free the arrays of a result and zero it; accepts NULL. */
-void drawbar_calib_result_free(drawbar_calib_result *res);
+DRAWBAR_API void drawbar_calib_result_free(drawbar_calib_result *res);
 
 /* ---- end of calibration declarations ------------------------------------ */
 
@@ -903,37 +948,37 @@ typedef struct {
 } drawbar_gearbox;
 
 /* Zero *e and set fuel_model = DRAWBAR_FUEL_ASABE and the diesel density. */
-void drawbar_engine_init(drawbar_engine *e);
+DRAWBAR_API void drawbar_engine_init(drawbar_engine *e);
 
 /* Check an engine: point count, finite positive increasing speeds,
  * positive torques, rated speed = last speed, high idle above it, a valid
  * fuel model and map (positive finite sfc).  DRAWBAR_EINVAL with
  * "field: what is wrong and what is allowed" in msg. */
-int drawbar_engine_check(const drawbar_engine *e, char *msg, size_t msglen);
+DRAWBAR_API int drawbar_engine_check(const drawbar_engine *e, char *msg, size_t msglen);
 
 /* Check a gearbox (1..MAX gears, finite positive ratios, non-empty names)
  * and, when t != NULL and g->tau_d > 0, that tau_d agrees with the
  * tractor's (1 + L) / K_W to 1e-9 relative. */
-int drawbar_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
                           char *msg, size_t msglen);
 
 /* Full-load torque curve alone (Steffen interpolation), N m, at omega
  * (rad/s) in [omega[0], omega_rated]; NaN outside.  *dM_domega (may be
  * NULL) gets its slope, N m s. */
-double drawbar_engine_full_load(const drawbar_engine *e, double omega,
+DRAWBAR_API double drawbar_engine_full_load(const drawbar_engine *e, double omega,
                                 double *dM_domega);
 
 /* The full-throttle torque: the full-load curve up to the rated speed,
  * then the governor line M_r (omega_hi - omega)/(omega_hi - omega_r) to
  * zero at high idle, N m; 0 above high idle, NaN below omega[0]. */
-double drawbar_engine_max_torque(const drawbar_engine *e, double omega);
+DRAWBAR_API double drawbar_engine_max_torque(const drawbar_engine *e, double omega);
 
 /* The largest power of the full-throttle curve, W (the P_rated of the
  * ASABE fuel model), and the speed where it is reached (may be NULL). */
-double drawbar_engine_max_power(const drawbar_engine *e, double *omega);
+DRAWBAR_API double drawbar_engine_max_power(const drawbar_engine *e, double *omega);
 
 /* Governor droop (omega_high_idle - omega_rated) / omega_rated, -. */
-double drawbar_engine_droop(const drawbar_engine *e);
+DRAWBAR_API double drawbar_engine_droop(const drawbar_engine *e);
 
 /*
  * Full throttle: the engine speed at which the engine gives the torque M
@@ -946,7 +991,7 @@ double drawbar_engine_droop(const drawbar_engine *e);
  * the curve reaches below the rated speed (the engine stalls); M < 0 is
  * DRAWBAR_EINVAL.
  */
-int drawbar_engine_speed_at(const drawbar_engine *e, double M, double *omega,
+DRAWBAR_API int drawbar_engine_speed_at(const drawbar_engine *e, double M, double *omega,
                             int *on_governor);
 
 /*
@@ -954,7 +999,7 @@ int drawbar_engine_speed_at(const drawbar_engine *e, double M, double *omega,
  * (N m), by its fuel model.  *clamped (may be NULL) is set to 1 when the
  * point is outside the fuel map and the map's edge value was used.
  */
-int drawbar_engine_fuel(const drawbar_engine *e, double omega, double M,
+DRAWBAR_API int drawbar_engine_fuel(const drawbar_engine *e, double omega, double M,
                         double *mass_rate, int *clamped);
 
 /* Engine and gearbox data for a tractor preset: "maxxum-115", "t7-260"
@@ -969,12 +1014,12 @@ typedef struct {
     drawbar_gearbox gearbox;
 } drawbar_engine_preset;
 
-const drawbar_engine_preset *drawbar_engine_presets(size_t *count);
+DRAWBAR_API const drawbar_engine_preset *drawbar_engine_presets(size_t *count);
 
 /* Copy the engine and gearbox of the tractor preset tractor_name into *e
  * and *g (either may be NULL).  DRAWBAR_EUNKNOWN when that tractor has no
  * engine data (e.g. "standard", whose thesis table gives none). */
-int drawbar_engine_preset_get(const char *tractor_name, drawbar_engine *e,
+DRAWBAR_API int drawbar_engine_preset_get(const char *tractor_name, drawbar_engine *e,
                               drawbar_gearbox *g);
 
 /*
@@ -996,17 +1041,17 @@ typedef struct {
  * N/(m cm), B in N h/(m cm km), C in N h^2/(m cm km^2), for S in km/h,
  * width in m and depth in cm: A_SI = 100 A, B_SI = 360 B, C_SI = 1296 C.
  * width_m and depth_m in metres.  DRAWBAR_EINVAL for a bad value. */
-int drawbar_implement_from_d497(double F_i, double A, double B, double C,
+DRAWBAR_API int drawbar_implement_from_d497(double F_i, double A, double B, double C,
                                 double width_m, double depth_m,
                                 drawbar_implement *imp);
 
 /* Check: F_i > 0, A > 0, B >= 0, C >= 0 (the draft never falls with
  * speed), width and depth positive, all finite. */
-int drawbar_implement_check(const drawbar_implement *imp, char *msg,
+DRAWBAR_API int drawbar_implement_check(const drawbar_implement *imp, char *msg,
                             size_t msglen);
 
 /* The draft D(v), N, at travel speed v >= 0 (m/s). */
-double drawbar_implement_draft(const drawbar_implement *imp, double v);
+DRAWBAR_API double drawbar_implement_draft(const drawbar_implement *imp, double v);
 
 /* How the field operating point is fixed (drawbar_field_spec.mode). */
 enum drawbar_field_mode {
@@ -1032,7 +1077,7 @@ enum drawbar_field_limit {
 
 /* A short English description of a drawbar_field_limit ("engine stalls:
  * ..."); never NULL. */
-const char *drawbar_field_limit_str(int limit);
+DRAWBAR_API const char *drawbar_field_limit_str(int limit);
 
 /* What the tractor is asked to do. */
 typedef struct {
@@ -1089,7 +1134,7 @@ typedef struct {
  * figures use spec->width.  Returns DRAWBAR_OK, DRAWBAR_ERANGE with
  * out->limit set, or DRAWBAR_EINVAL.
  */
-int drawbar_field_engine_point(const drawbar_tractor *t,
+DRAWBAR_API int drawbar_field_engine_point(const drawbar_tractor *t,
                                const drawbar_engine *e, double tau,
                                const drawbar_point *p,
                                const drawbar_field_spec *spec,
@@ -1113,7 +1158,7 @@ int drawbar_field_engine_point(const drawbar_tractor *t,
  * DRAWBAR_ERANGE with the limit.  At an imposed travel speed the draft is
  * D(v) directly.
  */
-int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
                         const drawbar_soil *soil_front,
                         const drawbar_soil *soil_rear, const drawbar_engine *e,
                         const drawbar_gearbox *g, int gear,
@@ -1140,7 +1185,7 @@ enum drawbar_best_gear {
  * Returns DRAWBAR_OK when some gear has a point, DRAWBAR_ERANGE when none
  * has, or a solver failure.
  */
-int drawbar_field_gears(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_field_gears(drawbar_solver *solver, const drawbar_tractor *t,
                         const drawbar_soil *soil_front,
                         const drawbar_soil *soil_rear, const drawbar_engine *e,
                         const drawbar_gearbox *g,
@@ -1166,7 +1211,7 @@ typedef struct {
                         the power the gearbox delivers (0 when none)      */
 } drawbar_circulation;
 
-int drawbar_circulation_get(const drawbar_tractor *t, const drawbar_point *p,
+DRAWBAR_API int drawbar_circulation_get(const drawbar_tractor *t, const drawbar_point *p,
                             drawbar_circulation *out);
 
 /* ---- end of the tractor-at-work declarations ---------------------------- */
@@ -1246,27 +1291,27 @@ typedef struct {
  * K_W 0.7-1.0, L 0-0.07, h 0.3-0.7 m on 8 levels each (32768
  * configurations), implicit gradients, default solver options.
  */
-void drawbar_study_default(drawbar_study_spec *spec);
+DRAWBAR_API void drawbar_study_default(drawbar_study_spec *spec);
 
 /* Check a spec: known, distinct, numeric parameter names, ranges inside the
  * parameters' physical ranges, level counts, pull, delta, soils, tractor.
  * DRAWBAR_EINVAL / DRAWBAR_EUNKNOWN with "what: why" in msg. */
-int drawbar_study_check(const drawbar_study_spec *spec, char *msg,
+DRAWBAR_API int drawbar_study_check(const drawbar_study_spec *spec, char *msg,
                         size_t msglen);
 
 /* Number of configurations of a spec (product of the level counts), 0 for
  * an invalid count. */
-size_t drawbar_study_size(const drawbar_study_spec *spec);
+DRAWBAR_API size_t drawbar_study_size(const drawbar_study_spec *spec);
 
 /* Value of parameter k at level j (0 <= j < levels): min + j (max-min) /
  * (levels-1), with the last level exactly max. */
-double drawbar_study_level(const drawbar_study_param *p, int j);
+DRAWBAR_API double drawbar_study_level(const drawbar_study_param *p, int j);
 
 /* The tractor of configuration index (0 <= index < size): the base tractor
  * with the varied parameters set (primary and alias names first, then
  * derived names such as K_W, in spec order) and x[k] = their values (x may
  * be NULL).  DRAWBAR_EINVAL when a value cannot be set. */
-int drawbar_study_config(const drawbar_study_spec *spec, size_t index,
+DRAWBAR_API int drawbar_study_config(const drawbar_study_spec *spec, size_t index,
                          drawbar_tractor *t, double *x);
 
 /* Results of a study: arrays of length n (configurations) owned by the
@@ -1310,10 +1355,10 @@ typedef struct {
  * DRAWBAR_ENOMEM.  *res must be zeroed or freed before the call; it is
  * freed on failure.
  */
-int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res);
+DRAWBAR_API int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res);
 
 /* Free the arrays of a result and zero it; accepts NULL. */
-void drawbar_study_result_free(drawbar_study_result *res);
+DRAWBAR_API void drawbar_study_result_free(drawbar_study_result *res);
 
 /* Summary of the direction cosines of one parameter for one efficiency. */
 typedef struct {
@@ -1331,7 +1376,7 @@ typedef struct {
  * no cosines.  DRAWBAR_EINVAL when no gradient is available,
  * DRAWBAR_ENOMEM.
  */
-int drawbar_study_cosines(const drawbar_study_result *res,
+DRAWBAR_API int drawbar_study_cosines(const drawbar_study_result *res,
                           drawbar_cosine_summary *out);
 
 /* Number of coefficients of the reduced regression model (3.1). */
@@ -1342,10 +1387,10 @@ int drawbar_study_cosines(const drawbar_study_result *res,
  *   1, A, B, C, A^2, B^2, A*C, A*B, C*B
  * into term[0..8].  eta = sum a[j] term[j].
  */
-void drawbar_regression_terms(double A, double B, double C, double *term);
+DRAWBAR_API void drawbar_regression_terms(double A, double B, double C, double *term);
 
 /* eta of the fitted surface at (A, B, C). */
-double drawbar_regression_eval(const double *a, double A, double B, double C);
+DRAWBAR_API double drawbar_regression_eval(const double *a, double A, double B, double C);
 
 /*
  * Least-squares fit of (3.1) (LAPACKE dgels, a QR factorisation: no normal
@@ -1355,13 +1400,13 @@ double drawbar_regression_eval(const double *a, double A, double B, double C);
  * fewer than 9 points are used or the regressors do not vary enough for
  * the nine terms to be independent (rank deficient), DRAWBAR_ENOMEM.
  */
-int drawbar_regression_fit(size_t n, const double *A, const double *B,
+DRAWBAR_API int drawbar_regression_fit(size_t n, const double *A, const double *B,
                            const double *C, const double *y,
                            const int *use, double *a, double *R2);
 
 /* (3.2) generalised: the A that makes d eta/dA = 0 on the surface a at
  * (B, C): (-a[1] - a[6] C - a[7] B) / (2 a[4]); NaN when a[4] == 0. */
-double drawbar_regression_opt(const double *a, double B, double C);
+DRAWBAR_API double drawbar_regression_opt(const double *a, double B, double C);
 
 /*
  * Maximise eta_T over one tractor parameter name (e.g. "K_M") in [lo, hi]
@@ -1373,7 +1418,7 @@ double drawbar_regression_opt(const double *a, double B, double C);
  * point there (may be NULL).  DRAWBAR_ENOEQUIL when no point of the scan
  * has an equilibrium, DRAWBAR_EINVAL for a bad name or interval.
  */
-int drawbar_maximise_eta(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_maximise_eta(drawbar_solver *solver, const drawbar_tractor *t,
                          const drawbar_soil *soil_front,
                          const drawbar_soil *soil_rear, double F_DP,
                          int pull_sweet, const char *name, double lo,
@@ -1386,7 +1431,7 @@ int drawbar_maximise_eta(drawbar_solver *solver, const drawbar_tractor *t,
  * by index i*n2 + j: x_opt, eta_opt (the eta_T there) and status; identical
  * for any thread count.
  */
-int drawbar_maximise_eta_grid(const drawbar_tractor *t,
+DRAWBAR_API int drawbar_maximise_eta_grid(const drawbar_tractor *t,
                               const drawbar_soil *soil_front,
                               const drawbar_soil *soil_rear, double F_DP,
                               int pull_sweet, const char *name, double lo,
@@ -1414,7 +1459,7 @@ typedef struct {
                                front share)                                */
 } drawbar_ballast_options;
 
-void drawbar_ballast_options_default(drawbar_ballast_options *o);
+DRAWBAR_API void drawbar_ballast_options_default(drawbar_ballast_options *o);
 
 /* One way of ballasting (front carrier or rear). */
 typedef struct {
@@ -1459,7 +1504,7 @@ typedef struct {
  * the allowed range that maximises eta_T along the path.  DRAWBAR_ENOEQUIL
  * when no split has an equilibrium at F_DP, DRAWBAR_EINVAL for bad input.
  */
-int drawbar_ballast_advice(drawbar_solver *solver, const drawbar_tractor *t,
+DRAWBAR_API int drawbar_ballast_advice(drawbar_solver *solver, const drawbar_tractor *t,
                            const drawbar_soil *soil_front,
                            const drawbar_soil *soil_rear, double F_DP,
                            const drawbar_ballast_options *opts,
@@ -1524,7 +1569,7 @@ typedef struct {
                                   3..201; default 21                      */
 } drawbar_tyre_pressure_options;
 
-void drawbar_tyre_pressure_options_default(drawbar_tyre_pressure_options *o);
+DRAWBAR_API void drawbar_tyre_pressure_options_default(drawbar_tyre_pressure_options *o);
 
 /* The advice for one axle. */
 typedef struct {
@@ -1564,7 +1609,7 @@ typedef struct {
  * the load within its table (or p_min > p_max by the rule): *p_min and
  * *p_max are then still set to what was found.
  */
-int drawbar_tyre_pressure_range(const drawbar_tractor *t,
+DRAWBAR_API int drawbar_tyre_pressure_range(const drawbar_tractor *t,
                                 const drawbar_tractor *ref, int axle,
                                 const drawbar_tyre_pressure_options *opts,
                                 double *p_min, double *p_max,
@@ -1584,7 +1629,7 @@ int drawbar_tyre_pressure_range(const drawbar_tractor *t,
  * DRAWBAR_ENOEQUIL when no pressure pair has an equilibrium at F_DP
  * (then out->current holds the current point's status).
  */
-int drawbar_tyre_pressure_advice(drawbar_solver *solver,
+DRAWBAR_API int drawbar_tyre_pressure_advice(drawbar_solver *solver,
                                  const drawbar_tractor *t,
                                  const drawbar_soil *soil_front,
                                  const drawbar_soil *soil_rear, double F_DP,

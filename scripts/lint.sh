@@ -17,7 +17,7 @@ echo "== cppcheck"
 if ! cppcheck --quiet --error-exitcode=1 --std=c11 --language=c \
         --enable=warning,portability,performance --inline-suppr \
         --suppressions-list=tests/cppcheck.supp \
-        -I include -I src -I cli -D__GNUC__ "${files[@]}"; then
+        -I include -I "$build/include" -I src -I cli -D__GNUC__ "${files[@]}"; then
     status=1
 fi
 

@@ -340,7 +340,7 @@ int drawbar_tyre_pressure_range(const drawbar_tractor *t,
         return DRAWBAR_EINVAL;
     if (!ref)
         ref = t;
-    double V0 = tyre_static_load(t, axle);
+    double V0 = dbi_tyre_static_load(t, axle);
     const drawbar_tyre_load_table *tb = &opts->table[axle];
     if (from_table)
         *from_table = tb->npoints > 0;
@@ -363,7 +363,7 @@ int drawbar_tyre_pressure_range(const drawbar_tractor *t,
         *p_min = *p_max; /* overloaded: more than the table's largest load */
         return DRAWBAR_ERANGE;
     }
-    double L_ref = opts->capacity_reserve * tyre_static_load(ref, axle);
+    double L_ref = opts->capacity_reserve * dbi_tyre_static_load(ref, axle);
     *p_min = opts->reference_pressure * pow(V0 / L_ref, 1.25);
     *p_max = opts->max_pressure;
     return *p_min <= *p_max ? DRAWBAR_OK : DRAWBAR_ERANGE;
@@ -462,7 +462,7 @@ int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,
     double lo[2], hi[2];
     for (int k = 0; k < 2; k++) {
         drawbar_tyre_pressure_axle *ax = &out->axle[k];
-        ax->V0 = tyre_static_load(t, k);
+        ax->V0 = dbi_tyre_static_load(t, k);
         ax->p_current = k == 0 ? t->tyre_pressure_front : t->tyre_pressure_rear;
         int rc = drawbar_tyre_pressure_range(t, NULL, k, opts, &ax->p_min,
                                              &ax->p_max, &ax->from_table);

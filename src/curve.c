@@ -119,7 +119,7 @@ int drawbar_curve(drawbar_solver *ws, const drawbar_tractor *t,
                   const drawbar_soil *sf, const drawbar_soil *sr, int npoints,
                   double F_max, drawbar_point *pts, drawbar_curve_info *info)
 {
-    if (!ws || !pts || npoints < 2 || !isfinite(F_max) || rig_check(t, sf, sr))
+    if (!ws || !pts || npoints < 2 || !isfinite(F_max) || dbi_rig_check(t, sf, sr))
         return DRAWBAR_EINVAL;
     drawbar_point lim;
     int rc = drawbar_traction_limit(ws, t, sf, sr, &lim);
@@ -159,7 +159,7 @@ int drawbar_sweet_spot(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr,
                        drawbar_point *out)
 {
-    if (!ws || !out || rig_check(t, sf, sr))
+    if (!ws || !out || dbi_rig_check(t, sf, sr))
         return DRAWBAR_EINVAL;
     enum { N = 13 };
     drawbar_point pts[N];

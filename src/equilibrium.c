@@ -108,8 +108,8 @@ static int sys_eval(sysctx *c, const double *u, double *R, double *J, double *RF
     if (!in_domain(c, u))
         return 1;
     double s_r = rear_slip(c, u);
-    wheel_spec_eval(c->ws, &c->wf, u[0], u[1], 1, &c->ef);
-    wheel_spec_eval(c->ws, &c->wr, s_r, u[2], 1, &c->er);
+    dbi_wheel_spec_eval(c->ws, &c->wf, u[0], u[1], 1, &c->ef);
+    dbi_wheel_spec_eval(c->ws, &c->wr, s_r, u[2], 1, &c->er);
     memcpy(c->u, u, sizeof(double) * c->n);
     c->s_r = s_r;
     const wheel_eval *f = &c->ef, *r = &c->er;
@@ -182,7 +182,7 @@ static int sys_slip(void *vc, const double *z, double *R, double *J)
 
 /* Solve A x = b by Gaussian elimination with partial pivoting (A row-major,
  * destroyed).  Returns 0, or -1 when A is singular to working precision. */
-int eq_lin_solve(int n, double *A, double *b)
+int dbi_eq_lin_solve(int n, double *A, double *b)
 {
     double scale = 0.0;
     for (int i = 0; i < n * n; i++)
@@ -257,7 +257,7 @@ static int newton(sys_fn f, void *ctx, int n, double *x, const double *lo,
         memcpy(A, J, sizeof(double) * n * n);
         for (int i = 0; i < n; i++)
             dx[i] = -R[i];
-        if (eq_lin_solve(n, A, dx))
+        if (dbi_eq_lin_solve(n, A, dx))
             return DRAWBAR_ENOCONV;
         double lam = 1.0;
         for (int i = 0; i < n; i++) {
@@ -374,7 +374,7 @@ static int tangent(sysctx *c, const double *J, double *d4)
     double du[NMAX] = {0.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < n; i++)
         du[i] = -RF[i];
-    if (eq_lin_solve(n, A, du))
+    if (dbi_eq_lin_solve(n, A, du))
         return -1;
     d4[0] = du[0];
     d4[1] = du[1];
@@ -464,7 +464,7 @@ static void towed_start(const sysctx *c, double Vw, double *s, double *q)
     double x0 = *s, x1 = *q;
     for (int it = 0; it < 40; it++) {
         wheel_eval e;
-        wheel_spec_eval(c->ws, &c->wf, x0, x1, 1, &e);
+        dbi_wheel_spec_eval(c->ws, &c->wf, x0, x1, 1, &e);
         double f0 = e.V - Vw, f1 = e.M;
         if (fabs(f0) < 1e-8 * Vw && fabs(f1) < 1e-8 * Vw * c->t->r_f)
             break;
@@ -512,7 +512,7 @@ static void cold_start(const sysctx *c, double F, double *u)
 
 /* ---- argument checks ------------------------------------------------------ */
 
-int rig_check(const drawbar_tractor *t, const drawbar_soil *sf, const drawbar_soil *sr)
+int dbi_rig_check(const drawbar_tractor *t, const drawbar_soil *sf, const drawbar_soil *sr)
 {
     if (!t || !sf || !sr)
         return DRAWBAR_EINVAL;
@@ -524,7 +524,7 @@ int rig_check(const drawbar_tractor *t, const drawbar_soil *sf, const drawbar_so
     /* the wheel model's own inputs (e.g. a cone index for the empirical
      * models) */
     wheel_spec w;
-    if (wheel_spec_init(&w, t, sf, sf, 0) || wheel_spec_init(&w, t, sr, sf, 1))
+    if (dbi_wheel_spec_init(&w, t, sf, sf, 0) || dbi_wheel_spec_init(&w, t, sr, sf, 1))
         return DRAWBAR_EINVAL;
     return DRAWBAR_OK;
 }
@@ -539,10 +539,10 @@ static void ctx_init(sysctx *c, struct drawbar_solver *ws, const drawbar_tractor
     c->sr = sr;
     c->n = is_2wd(t) ? 4 : 3;
     c->isig = is_2wd(t) ? 3 : 0;
-    c->geom = wheel_model_has_geometry(t->wheel_model);
-    /* cannot fail after rig_check */
-    (void)wheel_spec_init(&c->wf, t, sf, sf, 0);
-    (void)wheel_spec_init(&c->wr, t, sr, sf, 1);
+    c->geom = dbi_wheel_model_has_geometry(t->wheel_model);
+    /* cannot fail after dbi_rig_check */
+    (void)dbi_wheel_spec_init(&c->wf, t, sf, sf, 0);
+    (void)dbi_wheel_spec_init(&c->wr, t, sr, sf, 1);
 }
 
 /* The unknowns of a solved point p (or a guess) in the coordinates of c:
@@ -613,7 +613,7 @@ static int slip_solve(sysctx *c, double sigma, slip_sample *m, double *R, double
     double rhs[NMAX];
     for (int i = 0; i < n; i++)
         rhs[i] = -Ju[i * n + k];
-    if (eq_lin_solve(n, Jz, rhs))
+    if (dbi_eq_lin_solve(n, Jz, rhs))
         return DRAWBAR_ENOCONV;
     m->dF = rhs[k] * c->t->W;
     if (R)
@@ -627,7 +627,7 @@ int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr, double sigma,
                        const drawbar_point *guess, drawbar_point *out)
 {
-    if (!ws || !out || rig_check(t, sf, sr))
+    if (!ws || !out || dbi_rig_check(t, sf, sr))
         return DRAWBAR_EINVAL;
     if (!(sigma > s_f_min(t) && sigma <= 1.0))
         return DRAWBAR_EINVAL;
@@ -774,7 +774,7 @@ int drawbar_traction_limit(drawbar_solver *ws, const drawbar_tractor *t,
                            const drawbar_soil *sf, const drawbar_soil *sr,
                            drawbar_point *out)
 {
-    if (!ws || !out || rig_check(t, sf, sr))
+    if (!ws || !out || dbi_rig_check(t, sf, sr))
         return DRAWBAR_EINVAL;
     sysctx c;
     ctx_init(&c, ws, t, sf, sr);
@@ -860,7 +860,7 @@ int drawbar_solve(drawbar_solver *ws, const drawbar_tractor *t,
                   const drawbar_soil *sf, const drawbar_soil *sr, double F,
                   const drawbar_point *guess, drawbar_point *out)
 {
-    if (!ws || !out || rig_check(t, sf, sr) || !isfinite(F) || !(fabs(F) < 10.0 * t->W))
+    if (!ws || !out || dbi_rig_check(t, sf, sr) || !isfinite(F) || !(fabs(F) < 10.0 * t->W))
         return DRAWBAR_EINVAL;
     sysctx c;
     ctx_init(&c, ws, t, sf, sr);
@@ -910,16 +910,16 @@ int drawbar_solve(drawbar_solver *ws, const drawbar_tractor *t,
     return rc;
 }
 
-int eq_unknowns(const drawbar_tractor *t)
+int dbi_eq_unknowns(const drawbar_tractor *t)
 {
     return is_2wd(t) ? 4 : 3;
 }
 
-void eq_point_unknowns(const drawbar_tractor *t, const drawbar_point *p, double *u)
+void dbi_eq_point_unknowns(const drawbar_tractor *t, const drawbar_point *p, double *u)
 {
     u[0] = p->s_f;
     u[3] = p->s_r;
-    if (wheel_model_has_geometry(t->wheel_model)) {
+    if (dbi_wheel_model_has_geometry(t->wheel_model)) {
         u[1] = p->theta_1f;
         u[2] = p->theta_1r;
     } else {
@@ -928,7 +928,7 @@ void eq_point_unknowns(const drawbar_tractor *t, const drawbar_point *p, double 
     }
 }
 
-int eq_wheels_depend_on_split(const drawbar_tractor *t)
+int dbi_eq_wheels_depend_on_split(const drawbar_tractor *t)
 {
     if (t->wheel_model == DRAWBAR_WHEEL_WONG_REECE)
         return t->tyre_pressure_front > 0.0 || t->tyre_pressure_rear > 0.0;
@@ -938,7 +938,7 @@ int eq_wheels_depend_on_split(const drawbar_tractor *t)
            || t->wheel_model == DRAWBAR_WHEEL_SCHREIBER;
 }
 
-int eq_eval(struct drawbar_solver *ws, const drawbar_tractor *t,
+int dbi_eq_eval(struct drawbar_solver *ws, const drawbar_tractor *t,
             const drawbar_soil *sf, const drawbar_soil *sr, double F,
             const double *u, double *R, double *J, double *RF, wheel_eval *ef,
             wheel_eval *er)

@@ -9,7 +9,7 @@
 
 /* The workspace behind drawbar_solver: quadrature rule and counters.  It
  * holds no pointers, so a caller may also keep one on the stack through
- * drawbar_solver_init (used by the simple calls). */
+ * dbi_solver_init (used by the simple calls). */
 struct drawbar_solver {
     drawbar_options opts;
     int nq;                       /* nodes per piece                         */
@@ -20,11 +20,29 @@ struct drawbar_solver {
     unsigned long long evals;     /* integrand evaluations (one per node)    */
 };
 
+/* ---- error.c ---------------------------------------------------------- */
+
+/* Fill err (may be NULL): status, file (NULL or "" for none), line (0 for
+ * none), key, value (NULL or "" for none) and the message; the message is
+ * "FILE:LINE: KEY: " followed by the formatted text, the parts that are
+ * absent left out.  Returns status, so that a caller can write
+ *   return dbi_error_set(err, DRAWBAR_EINVAL, ...); */
+#include <stdarg.h>
+int dbi_error_set(drawbar_error *err, int status, const char *file, int line,
+                  const char *key, const char *value, const char *fmt, ...)
+    __attribute__((format(printf, 7, 8)));
+int dbi_error_vset(drawbar_error *err, int status, const char *file, int line,
+                   const char *key, const char *value, const char *fmt,
+                   va_list ap) __attribute__((format(printf, 7, 0)));
+
+/* Copy src into dst of size n, cut at a UTF-8 character boundary. */
+void dbi_copy_text(char *dst, size_t n, const char *src);
+
 /* Initialise a caller-provided workspace; opts == NULL: defaults. */
-int drawbar_solver_init(struct drawbar_solver *ws, const drawbar_options *opts);
+int dbi_solver_init(struct drawbar_solver *ws, const drawbar_options *opts);
 
 /* Gauss-Legendre rule with n nodes on (0, 1), nodes ascending. */
-void quad_gauss_legendre01(int n, double *t, double *w);
+void dbi_quad_gauss_legendre01(int n, double *t, double *w);
 
 /* ---- wheel.c ---------------------------------------------------------- */
 
@@ -39,7 +57,7 @@ typedef struct {
 
 /* Evaluate (2.10)-(2.20) for one wheel; derivatives when want_deriv.  No
  * argument checking (callers validate): s in (-1, 1], theta_1 in (0, pi/2). */
-void wheel_evaluate(struct drawbar_solver *ws, double r, double b,
+void dbi_wheel_evaluate(struct drawbar_solver *ws, double r, double b,
                     const drawbar_soil *soil, double s, double theta_1,
                     int want_deriv, wheel_eval *out);
 
@@ -51,9 +69,9 @@ void wheel_evaluate(struct drawbar_solver *ws, double r, double b,
  * forces of one wheel as functions of the slip s and of a "load
  * coordinate" q.  Wong-Reece: q = theta_1 (the load V follows from the
  * integrals); empirical models: q = V itself (V(q) = q, dV/dq = 1).  The
- * wheel_eval partials _t are d/dq.  Set up once per solve (wheel_spec_init),
+ * wheel_eval partials _t are d/dq.  Set up once per solve (dbi_wheel_spec_init),
  * so that the per-node code of the Wong-Reece path is untouched: its
- * evaluation is a switch on the model and then the same wheel_evaluate.
+ * evaluation is a switch on the model and then the same dbi_wheel_evaluate.
  */
 typedef struct {
     int model;          /* enum drawbar_wheel_model                          */
@@ -75,49 +93,49 @@ typedef struct {
  * rear axle of a Brixius tractor the front soil gives the multipass cone
  * index.  Returns 0, or DRAWBAR_EINVAL when the model's inputs are
  * missing (e.g. CI == 0 for an empirical model). */
-int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
+int dbi_wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
                     const drawbar_soil *soil, const drawbar_soil *soil_front,
                     int axle);
 
 /* Forces of one wheel at slip s and load coordinate q (see wheel_spec). */
-void wheel_spec_eval(struct drawbar_solver *ws, const wheel_spec *w, double s,
+void dbi_wheel_spec_eval(struct drawbar_solver *ws, const wheel_spec *w, double s,
                      double q, int want_deriv, wheel_eval *out);
 
 /* 1 when the wheel model is Wong-Reece (angles and sinkage defined). */
-int wheel_model_has_geometry(int model);
+int dbi_wheel_model_has_geometry(int model);
 
 /* ---- tyre_models.c ----------------------------------------------------- */
 
 /* Forces of one empirical-model wheel at slip s and load V, with d/ds and
  * d/dV (as _s and _t). */
-void tyre_empirical_eval(const wheel_spec *w, double s, double V,
+void dbi_tyre_empirical_eval(const wheel_spec *w, double s, double V,
                          int want_deriv, wheel_eval *out);
 
 /* Derive the default tyre geometry of axle (0/1): diameter, section
  * height, deflection, filling zeros (see drawbar_tractor). */
-void tyre_geometry(const drawbar_tractor *t, int axle, double *d, double *h_s,
+void dbi_tyre_geometry(const drawbar_tractor *t, int axle, double *d, double *h_s,
                    double *delta);
 
 /* Brixius mobility number B_n (1.15) of one tyre under load V. */
-double tyre_brixius_Bn(double CI, double b, double d, double h_s, double delta,
+double dbi_tyre_brixius_Bn(double CI, double b, double d, double h_s, double delta,
                        double V);
 
 /* Schreiber: coefficients a, b, c, d of kappa = a - b exp(-c s) - d s from
  * the four curve features (kappa_max at sigma_max, slope0 = kappa'(0),
  * kappa(0) = -rho_e).  Returns 0, or -1 when no such curve exists
  * ((kappa_max + rho_e) / (slope0 sigma_max) must lie in (0, 1/2)). */
-int tyre_schreiber_coefficients(double kappa_max, double sigma_max,
+int dbi_tyre_schreiber_coefficients(double kappa_max, double sigma_max,
                                 double slope0, double rho_e, double coef[4]);
 
 /* Static load of one wheel of axle (0/1), N. */
-double tyre_static_load(const drawbar_tractor *t, int axle);
+double dbi_tyre_static_load(const drawbar_tractor *t, int axle);
 
 /* ---- tyre_flexible.c --------------------------------------------------- */
 
 /* Fill the flexible-tyre fields of w (flexible, r_e, m_scale, flex_ratio)
  * for axle (0/1) of t on soil; rigid when no pressure is given or the
  * ground pressure is at or above the critical pressure. */
-int tyre_flexible_setup(wheel_spec *w, const drawbar_tractor *t,
+int dbi_tyre_flexible_setup(wheel_spec *w, const drawbar_tractor *t,
                         const drawbar_soil *soil, int axle,
                         drawbar_flexible_tyre *info);
 
@@ -130,34 +148,34 @@ typedef struct {
 } rig;
 
 /* Check a tractor and its soils for drawbar_solve & co. */
-int rig_check(const drawbar_tractor *t, const drawbar_soil *sf,
+int dbi_rig_check(const drawbar_tractor *t, const drawbar_soil *sf,
               const drawbar_soil *sr);
 
 /* Number of unknowns of (2.31) for the tractor's drive mode: 3 (MFWD:
  * s_f, theta_1f, theta_1r) or 4 (2WD: and s_r). */
-int eq_unknowns(const drawbar_tractor *t);
+int dbi_eq_unknowns(const drawbar_tractor *t);
 
 /* The scaled residual R (R1/W, R2/W, R3/(W r_r), in 2WD R4 = M_f/(W r_f)) of
  * (2.31) and its Jacobian J (row-major, d/du; may be NULL) at the unknowns u
  * for the pull F, without solving; RF = dR/dF_DP (may be NULL); the wheel
  * evaluations into ef, er (may be NULL).  Returns 0, or DRAWBAR_EINVAL when u
  * is outside the model's domain. */
-int eq_eval(struct drawbar_solver *ws, const drawbar_tractor *t,
+int dbi_eq_eval(struct drawbar_solver *ws, const drawbar_tractor *t,
             const drawbar_soil *sf, const drawbar_soil *sr, double F,
             const double *u, double *R, double *J, double *RF, wheel_eval *ef,
             wheel_eval *er);
 
 /* The unknowns u (s_f, q_f, q_r, s_r) of a solved point p of tractor t:
  * q is theta_1 (Wong-Reece) or the wheel load V_f/2, V_r/2 (empirical). */
-void eq_point_unknowns(const drawbar_tractor *t, const drawbar_point *p,
+void dbi_eq_point_unknowns(const drawbar_tractor *t, const drawbar_point *p,
                        double *u);
 
 /* 1 when the wheels themselves depend on the tractor's static weight split
  * (flexible tyre, Brixius multipass), so that K_M, B, W also act through
  * the wheels and not only through the moment equation. */
-int eq_wheels_depend_on_split(const drawbar_tractor *t);
+int dbi_eq_wheels_depend_on_split(const drawbar_tractor *t);
 
 /* Solve A x = b for n <= 4 (A row-major, destroyed); -1 if singular. */
-int eq_lin_solve(int n, double *A, double *b);
+int dbi_eq_lin_solve(int n, double *A, double *b);
 
 #endif

@@ -45,7 +45,7 @@ static void eff_of(const drawbar_tractor *t, double F, const double y[6], double
 /* Rear slip at the unknowns u for tractor t: (2.8) in MFWD, u[3] in 2WD. */
 static double rear_slip_of(const drawbar_tractor *t, const double *u)
 {
-    return (eq_unknowns(t) == 4) ? u[3] : (1.0 + t->L) * u[0] - t->L;
+    return (dbi_eq_unknowns(t) == 4) ? u[3] : (1.0 + t->L) * u[0] - t->L;
 }
 
 /* The efficiencies at u for tractor t (one evaluation of both axles). */
@@ -54,7 +54,7 @@ static int eff_at(drawbar_solver *ws, const drawbar_tractor *t, const drawbar_so
                   double e[3])
 {
     wheel_eval ef, er;
-    if (eq_eval(ws, t, sf, sr, F, u, R, NULL, NULL, &ef, &er))
+    if (dbi_eq_eval(ws, t, sf, sr, F, u, R, NULL, NULL, &ef, &er))
         return DRAWBAR_EINVAL;
     double y[6] = {u[0], rear_slip_of(t, u), 2.0 * ef.H, 2.0 * er.H, 2.0 * ef.M, 2.0 * er.M};
     eff_of(t, F, y, e);
@@ -66,7 +66,7 @@ int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
                      const drawbar_point *p, int np, const char *const *names,
                      double *d_eta)
 {
-    if (!ws || !p || !d_eta || np < 0 || (np > 0 && !names) || rig_check(t, sf, sr))
+    if (!ws || !p || !d_eta || np < 0 || (np > 0 && !names) || dbi_rig_check(t, sf, sr))
         return DRAWBAR_EINVAL;
     double F = p->F_DP;
     if (!(F != 0.0) || !isfinite(F))
@@ -76,14 +76,14 @@ int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
         if (!names[i] || drawbar_tractor_get(t, names[i], &v))
             return DRAWBAR_EINVAL;
     }
-    int nu = eq_unknowns(t);
+    int nu = dbi_eq_unknowns(t);
     /* the load coordinates: entry angles, or wheel loads (empirical) */
     double u[4];
-    eq_point_unknowns(t, p, u);
-    int analytic = !eq_wheels_depend_on_split(t);
+    dbi_eq_point_unknowns(t, p, u);
+    int analytic = !dbi_eq_wheels_depend_on_split(t);
     double R[4], J[16];
     wheel_eval ef, er;
-    if (eq_eval(ws, t, sf, sr, F, u, R, J, NULL, &ef, &er))
+    if (dbi_eq_eval(ws, t, sf, sr, F, u, R, J, NULL, &ef, &er))
         return DRAWBAR_EINVAL;
 
     /* d eta / du through y = (s_f, s_r, H_f, H_r, M_f, M_r) */
@@ -161,8 +161,8 @@ int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
             double scale = (names[n][0] == 'K') ? t->r_r : 1.0; /* d r_f / d K_W */
             double h = 1e-6 * t->r_f;
             wheel_eval a, b;
-            wheel_evaluate(ws, t->r_f + h, t->b_f, sf, u[0], u[1], 0, &a);
-            wheel_evaluate(ws, t->r_f - h, t->b_f, sf, u[0], u[1], 0, &b);
+            dbi_wheel_evaluate(ws, t->r_f + h, t->b_f, sf, u[0], u[1], 0, &a);
+            dbi_wheel_evaluate(ws, t->r_f - h, t->b_f, sf, u[0], u[1], 0, &b);
             double Hr = 2.0 * (a.H - b.H) / (2.0 * h), Vr = 2.0 * (a.V - b.V) / (2.0 * h);
             double Mr = 2.0 * (a.M - b.M) / (2.0 * h);
             double dr = t->r_r - t->r_f;
@@ -210,7 +210,7 @@ int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
         }
         double A[16], du[4] = {-dR[0], -dR[1], -dR[2], -dR[3]};
         memcpy(A, J, sizeof A);
-        if (eq_lin_solve(nu, A, du))
+        if (dbi_eq_lin_solve(nu, A, du))
             return DRAWBAR_ENOCONV; /* singular: at the traction limit */
         for (int i = 0; i < 3; i++) {
             double s = de_q[i];

@@ -50,7 +50,7 @@ int drawbar_options_check(const drawbar_options *o, char *msg, size_t len)
  * guesses (Numerical Recipes' gauleg, Golub-Welsch would give the same).
  * Accurate to a few ulps for n <= 256.
  */
-void quad_gauss_legendre01(int n, double *t, double *w)
+void dbi_quad_gauss_legendre01(int n, double *t, double *w)
 {
     const double pi = 3.14159265358979323846;
     int m = (n + 1) / 2;
@@ -76,7 +76,7 @@ void quad_gauss_legendre01(int n, double *t, double *w)
     }
 }
 
-int drawbar_solver_init(struct drawbar_solver *ws, const drawbar_options *opts)
+int dbi_solver_init(struct drawbar_solver *ws, const drawbar_options *opts)
 {
     drawbar_options def;
     if (!opts) {
@@ -89,7 +89,7 @@ int drawbar_solver_init(struct drawbar_solver *ws, const drawbar_options *opts)
     memset(ws, 0, sizeof *ws);
     ws->opts = *opts;
     ws->nq = opts->quad_nodes;
-    quad_gauss_legendre01(ws->nq, ws->t, ws->w);
+    dbi_quad_gauss_legendre01(ws->nq, ws->t, ws->w);
     int p = opts->quad_power;
     for (int k = 0; k < ws->nq; k++) {
         double tk = ws->t[k];
@@ -104,7 +104,7 @@ drawbar_solver *drawbar_solver_alloc(const drawbar_options *opts)
     drawbar_solver *ws = malloc(sizeof *ws);
     if (!ws)
         return NULL;
-    if (drawbar_solver_init(ws, opts) != DRAWBAR_OK) {
+    if (dbi_solver_init(ws, opts) != DRAWBAR_OK) {
         free(ws);
         return NULL;
     }

@@ -69,7 +69,7 @@
 
 #define FLEX_COEFF 0.2 /* R_f / V per unit delta / h_s, see above */
 
-int tyre_flexible_setup(wheel_spec *w, const drawbar_tractor *t,
+int dbi_tyre_flexible_setup(wheel_spec *w, const drawbar_tractor *t,
                         const drawbar_soil *soil, int axle,
                         drawbar_flexible_tyre *info)
 {
@@ -78,14 +78,14 @@ int tyre_flexible_setup(wheel_spec *w, const drawbar_tractor *t,
     double p_i = axle == 0 ? t->tyre_pressure_front : t->tyre_pressure_rear;
     double p_c = axle == 0 ? t->carcass_stiffness_front : t->carcass_stiffness_rear;
     double d, h_s, delta0;
-    tyre_geometry(t, axle, &d, &h_s, &delta0);
+    dbi_tyre_geometry(t, axle, &d, &h_s, &delta0);
     w->flexible = 0;
     w->r_e = r;
     w->m_scale = 1.0;
     w->flex_ratio = 0.0;
     drawbar_flexible_tyre fi;
     memset(&fi, 0, sizeof fi);
-    fi.V0 = tyre_static_load(t, axle);
+    fi.V0 = dbi_tyre_static_load(t, axle);
     fi.r_e = r;
     double k = soil->k_c / b + soil->k_phi, n = soil->n;
     if (k > 0.0 && fi.V0 > 0.0) {
@@ -134,5 +134,5 @@ int drawbar_flexible_tyre_info(const drawbar_tractor *t, const drawbar_soil *soi
         return DRAWBAR_EINVAL;
     wheel_spec w;
     memset(&w, 0, sizeof w);
-    return tyre_flexible_setup(&w, t, soil, axle, out);
+    return dbi_tyre_flexible_setup(&w, t, soil, axle, out);
 }

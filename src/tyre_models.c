@@ -64,7 +64,7 @@ int drawbar_wheel_model_index(const char *name)
     return -1;
 }
 
-double tyre_static_load(const drawbar_tractor *t, int axle)
+double dbi_tyre_static_load(const drawbar_tractor *t, int axle)
 {
     /* K_M is the static share of W on the rear axle; two wheels per axle */
     return 0.5 * t->W * (axle == 0 ? 1.0 - t->K_M : t->K_M);
@@ -77,7 +77,7 @@ double tyre_static_load(const drawbar_tractor *t, int axle)
  * 710/70R38), and the deflection 20 % of the section height, the typical
  * value of the data behind ASAE D497 (Brixius 1987).
  */
-void tyre_geometry(const drawbar_tractor *t, int axle, double *d, double *h_s,
+void dbi_tyre_geometry(const drawbar_tractor *t, int axle, double *d, double *h_s,
                    double *delta)
 {
     double r = axle == 0 ? t->r_f : t->r_r;
@@ -91,7 +91,7 @@ void tyre_geometry(const drawbar_tractor *t, int axle, double *d, double *h_s,
 }
 
 /* Brixius mobility number (1.15): B_n = (CI b d / W)(1 + 5 delta/h)/(1 + 3 delta/h). */
-double tyre_brixius_Bn(double CI, double b, double d, double h_s, double delta,
+double dbi_tyre_brixius_Bn(double CI, double b, double d, double h_s, double delta,
                        double V)
 {
     double dh = delta / h_s;
@@ -243,7 +243,7 @@ static double g_prime(double x)
     return -1.0 / (x * x) + (em + 1.0) / (em * em);
 }
 
-int tyre_schreiber_coefficients(double kappa_max, double sigma_max,
+int dbi_tyre_schreiber_coefficients(double kappa_max, double sigma_max,
                                 double slope0, double rho_e, double coef[4])
 {
     if (!(sigma_max > 0.0 && slope0 > 0.0) || !isfinite(kappa_max)
@@ -286,7 +286,7 @@ int tyre_schreiber_coefficients(double kappa_max, double sigma_max,
 
 /* ---- one wheel ---------------------------------------------------------- */
 
-void tyre_empirical_eval(const wheel_spec *w, double s, double V, int want_deriv,
+void dbi_tyre_empirical_eval(const wheel_spec *w, double s, double V, int want_deriv,
                          wheel_eval *out)
 {
     double GT, MR, NT, GT_N = 0.0, GT_s = 0.0, NT_N = 0.0, NT_s = 0.0, N;

@@ -269,7 +269,7 @@ static int j_zeros(const wctx *c, double z[2])
     return nz;
 }
 
-void wheel_evaluate(struct drawbar_solver *ws, double r, double b,
+void dbi_wheel_evaluate(struct drawbar_solver *ws, double r, double b,
                     const drawbar_soil *soil, double s, double theta_1,
                     int want_deriv, wheel_eval *out)
 {
@@ -358,7 +358,7 @@ void wheel_evaluate(struct drawbar_solver *ws, double r, double b,
 
 /* ---- the wheel of an axle, whatever its model ---------------------------- */
 
-int wheel_model_has_geometry(int model)
+int dbi_wheel_model_has_geometry(int model)
 {
     return model == DRAWBAR_WHEEL_WONG_REECE;
 }
@@ -369,7 +369,7 @@ int wheel_model_has_geometry(int model)
  * number constants, Schreiber's coefficients), so that the evaluation
  * itself is a switch and the model's formula.
  */
-int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
+int dbi_wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
                     const drawbar_soil *soil, const drawbar_soil *soil_front,
                     int axle)
 {
@@ -384,7 +384,7 @@ int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
         w->qmax = WHEEL_THETA_MAX;
         double p_i = axle == 0 ? t->tyre_pressure_front : t->tyre_pressure_rear;
         if (p_i > 0.0)
-            return tyre_flexible_setup(w, t, soil, axle, NULL);
+            return dbi_tyre_flexible_setup(w, t, soil, axle, NULL);
         return DRAWBAR_OK;
     }
     if (w->model < 0 || w->model >= DRAWBAR_WHEEL_NMODELS)
@@ -394,7 +394,7 @@ int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
     if (!(CI > 0.0) || !isfinite(CI))
         return DRAWBAR_EINVAL; /* the empirical models need a cone index */
     double d, h_s, delta;
-    tyre_geometry(t, axle, &d, &h_s, &delta);
+    dbi_tyre_geometry(t, axle, &d, &h_s, &delta);
     double dh = delta / h_s;
     double shape = (1.0 + 5.0 * dh) / (1.0 + 3.0 * dh);
     switch (w->model) {
@@ -407,11 +407,11 @@ int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
              * one), so the rear wheel does not depend on the front's load
              * coordinate and the Jacobian keeps its structure. */
             double df, hf, def;
-            tyre_geometry(t, 0, &df, &hf, &def);
+            dbi_tyre_geometry(t, 0, &df, &hf, &def);
             if (!(soil_front->CI > 0.0))
                 return DRAWBAR_EINVAL;
-            double Bnf = tyre_brixius_Bn(soil_front->CI, t->b_f, df, hf, def,
-                                         tyre_static_load(t, 0));
+            double Bnf = dbi_tyre_brixius_Bn(soil_front->CI, t->b_f, df, hf, def,
+                                         dbi_tyre_static_load(t, 0));
             CI *= 1.0 + 1.8 * exp(-0.11 * Bnf);
         }
         w->K_N = CI * w->b * d * shape;                 /* B_n V, (1.15) */
@@ -427,8 +427,8 @@ int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
         if (km == 0.0 && sm == 0.0 && k0 == 0.0 && re == 0.0) {
             /* the features of the Brixius curve of this tyre and soil at
              * its static load (see tyre_models.c) */
-            double Bn = tyre_brixius_Bn(CI, w->b, d, h_s, delta,
-                                        tyre_static_load(t, axle));
+            double Bn = dbi_tyre_brixius_Bn(CI, w->b, d, h_s, delta,
+                                        dbi_tyre_static_load(t, axle));
             double A = -expm1(-0.1 * Bn), rB = sqrt(Bn);
             double x = 13.2 * A * rB; /* 0.88 A 7.5 / (0.5 / sqrt(B_n)) */
             if (!(x > 1.0))
@@ -439,7 +439,7 @@ int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
             re = 1.0 / Bn;
             rs = 0.5 / rB;
         }
-        if (tyre_schreiber_coefficients(km, sm, k0, re, w->sch) != 0)
+        if (dbi_tyre_schreiber_coefficients(km, sm, k0, re, w->sch) != 0)
             return DRAWBAR_EINVAL;
         w->sch[4] = re;
         w->sch[5] = rs;
@@ -451,18 +451,18 @@ int wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
     return DRAWBAR_OK;
 }
 
-void wheel_spec_eval(struct drawbar_solver *ws, const wheel_spec *w, double s,
+void dbi_wheel_spec_eval(struct drawbar_solver *ws, const wheel_spec *w, double s,
                      double q, int want_deriv, wheel_eval *out)
 {
     switch (w->model) {
     case DRAWBAR_WHEEL_WONG_REECE:
         if (!w->flexible) {
-            wheel_evaluate(ws, w->r, w->b, w->soil, s, q, want_deriv, out);
+            dbi_wheel_evaluate(ws, w->r, w->b, w->soil, s, q, want_deriv, out);
             return;
         }
         /* the equivalent rigid wheel (tyre_flexible.c): torque at the
          * tyre's rolling radius, flexing resistance f V off the pull */
-        wheel_evaluate(ws, w->r_e, w->b, w->soil, s, q, want_deriv, out);
+        dbi_wheel_evaluate(ws, w->r_e, w->b, w->soil, s, q, want_deriv, out);
         out->M *= w->m_scale;
         out->M_s *= w->m_scale;
         out->M_t *= w->m_scale;
@@ -471,7 +471,7 @@ void wheel_spec_eval(struct drawbar_solver *ws, const wheel_spec *w, double s,
         out->H_t -= w->flex_ratio * out->V_t;
         return;
     default:
-        tyre_empirical_eval(w, s, q, want_deriv, out);
+        dbi_tyre_empirical_eval(w, s, q, want_deriv, out);
         return;
     }
 }
@@ -514,7 +514,7 @@ int drawbar_wheel_forces(drawbar_solver *ws, double r, double b,
     if (!(theta_1 > 0.0 && theta_1 <= WHEEL_THETA_MAX))
         return DRAWBAR_EINVAL;
     wheel_eval e;
-    wheel_evaluate(ws, r, b, soil, s, theta_1, 0, &e);
+    dbi_wheel_evaluate(ws, r, b, soil, s, theta_1, 0, &e);
     fill_wheel(r, s, theta_1, &e, out);
     return DRAWBAR_OK;
 }
@@ -533,7 +533,7 @@ int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
         return DRAWBAR_EINVAL;
     wheel_eval e;
     double lo = 0.0, hi = WHEEL_THETA_MAX;
-    wheel_evaluate(ws, r, b, soil, s, hi, 1, &e);
+    dbi_wheel_evaluate(ws, r, b, soil, s, hi, 1, &e);
     if (e.V < V)
         return DRAWBAR_ERANGE;
     /* Bekker's closed form for the sinkage (1.48) as the start */
@@ -543,7 +543,7 @@ int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
     if (!(th > 1e-6 && th < hi))
         th = 0.5 * hi;
     for (int it = 0; it < 200; it++) {
-        wheel_evaluate(ws, r, b, soil, s, th, 1, &e);
+        dbi_wheel_evaluate(ws, r, b, soil, s, th, 1, &e);
         double f = e.V - V;
         if (fabs(f) <= 1e-12 * V) {
             fill_wheel(r, s, th, &e, out);

@@ -13,7 +13,7 @@
  * past that limit, each solved from a cold start.
  *
  * Every point must either converge with a verified residual -- recomputed
- * here with eq_eval from the returned unknowns, not taken from the solver --
+ * here with dbi_eq_eval from the returned unknowns, not taken from the solver --
  * and a finite, physical operating point (0 <= eta_T <= 1), or return a
  * documented status consistent with the traction limit: DRAWBAR_ENOEQUIL
  * only above it (with the limit point returned), DRAWBAR_ENOCONV or
@@ -226,11 +226,11 @@ static double verified_residual(drawbar_solver *ws, const drawbar_tractor *t,
                                 const drawbar_point *p)
 {
     double u[4] = {p->s_f, p->theta_1f, p->theta_1r, p->s_r}, R[4];
-    if (eq_eval(ws, t, sf, sr, p->F_DP, u, R, NULL, NULL, NULL, NULL) !=
+    if (dbi_eq_eval(ws, t, sf, sr, p->F_DP, u, R, NULL, NULL, NULL, NULL) !=
         DRAWBAR_OK)
         return INFINITY;
     double m = 0.0;
-    for (int i = 0; i < eq_unknowns(t); i++)
+    for (int i = 0; i < dbi_eq_unknowns(t); i++)
         m = fmax(m, fabs(R[i]));
     return isnan(m) ? INFINITY : m;
 }

@@ -225,13 +225,13 @@ static void check_jacobian_at(jac_ctx *c, const double x0[3])
     memcpy(x, x0, sizeof x);
     __cminpack_func__(chkder)(3, 3, x, fvec, fjac, 3, xp, fvecp, 1, err);
     double R[3];
-    assert_int_equal(eq_eval(c->ws, c->t, c->s, c->s, c->F, x, R, J, NULL, NULL, NULL), 0);
+    assert_int_equal(dbi_eq_eval(c->ws, c->t, c->s, c->s, c->F, x, R, J, NULL, NULL, NULL), 0);
     for (int i = 0; i < 3; i++) {
         fvec[i] = R[i];
         for (int j = 0; j < 3; j++)
             fjac[i + 3 * j] = J[3 * i + j];
     }
-    assert_int_equal(eq_eval(c->ws, c->t, c->s, c->s, c->F, xp, fvecp, NULL, NULL, NULL, NULL), 0);
+    assert_int_equal(dbi_eq_eval(c->ws, c->t, c->s, c->s, c->F, xp, fvecp, NULL, NULL, NULL, NULL), 0);
     __cminpack_func__(chkder)(3, 3, x, fvec, fjac, 3, xp, fvecp, 2, err);
     /* chkder: 1 = correct, 0 = wrong, > 0.5 "probably correct" (its manual) */
     for (int i = 0; i < 3; i++)
@@ -243,8 +243,8 @@ static void check_jacobian_at(jac_ctx *c, const double x0[3])
         memcpy(x2, x0, sizeof x2);
         x1[j] += h;
         x2[j] -= h;
-        assert_int_equal(eq_eval(c->ws, c->t, c->s, c->s, c->F, x1, R1, NULL, NULL, NULL, NULL), 0);
-        assert_int_equal(eq_eval(c->ws, c->t, c->s, c->s, c->F, x2, R2, NULL, NULL, NULL, NULL), 0);
+        assert_int_equal(dbi_eq_eval(c->ws, c->t, c->s, c->s, c->F, x1, R1, NULL, NULL, NULL, NULL), 0);
+        assert_int_equal(dbi_eq_eval(c->ws, c->t, c->s, c->s, c->F, x2, R2, NULL, NULL, NULL, NULL), 0);
         for (int i = 0; i < 3; i++)
             assert_true(fabs(J[3 * i + j] - (R1[i] - R2[i]) / (2 * h)) < 1e-6 * fmax(fabs(J[3 * i + j]), 1.0));
     }

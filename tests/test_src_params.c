@@ -478,7 +478,7 @@ static void test_solver_options(void **state)
         /* an invalid option set gives no workspace */
         assert_null(drawbar_solver_alloc(&o));
         struct drawbar_solver ws;
-        assert_int_equal(drawbar_solver_init(&ws, &o), DRAWBAR_EINVAL);
+        assert_int_equal(dbi_solver_init(&ws, &o), DRAWBAR_EINVAL);
     }
     /* the extreme valid values */
     o = d;
@@ -510,7 +510,7 @@ static void test_solver_options(void **state)
 
     /* Gauss-Legendre on (0, 1): exact for polynomials of degree 2n - 1 */
     double t[7], wq[7];
-    quad_gauss_legendre01(7, t, wq);
+    dbi_quad_gauss_legendre01(7, t, wq);
     double sw = 0, s13 = 0;
     for (int k = 0; k < 7; k++) {
         sw += wq[k];

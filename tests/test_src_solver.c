@@ -128,14 +128,14 @@ static void test_skidding_wheel(void **state)
          * with central differences of the values */
         struct drawbar_solver *sv = ws;
         wheel_eval e, ep, em;
-        wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s, cases[i].th1, 1, &e);
+        dbi_wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s, cases[i].th1, 1, &e);
         double h = 1e-6;
-        wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s + h, cases[i].th1, 0, &ep);
-        wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s - h, cases[i].th1, 0, &em);
+        dbi_wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s + h, cases[i].th1, 0, &ep);
+        dbi_wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s - h, cases[i].th1, 0, &em);
         assert_close(e.V_s, (ep.V - em.V) / (2 * h), 1e-5 * scale);
         assert_close(e.H_s, (ep.H - em.H) / (2 * h), 1e-5 * scale);
-        wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s, cases[i].th1 + h, 0, &ep);
-        wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s, cases[i].th1 - h, 0, &em);
+        dbi_wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s, cases[i].th1 + h, 0, &ep);
+        dbi_wheel_evaluate(sv, 0.5, 0.3, &x, cases[i].s, cases[i].th1 - h, 0, &em);
         assert_close(e.V_t, (ep.V - em.V) / (2 * h), 1e-5 * scale);
         assert_close(e.M_t, (ep.M - em.M) / (2 * h), 1e-5 * scale);
     }
@@ -398,23 +398,23 @@ static void test_equilibrium_arguments(void **state)
      * outside the model's domain there is none */
     assert_int_equal(drawbar_solve(ws, &t, &s, &s, 2e4, NULL, &p), DRAWBAR_OK);
     double u[4] = {p.s_f, p.theta_1f, p.theta_1r, p.s_r}, R[4], J[16], RF[4];
-    assert_int_equal(eq_eval(ws, &t, &s, &s, 2e4, u, R, J, RF, NULL, NULL), DRAWBAR_OK);
+    assert_int_equal(dbi_eq_eval(ws, &t, &s, &s, 2e4, u, R, J, RF, NULL, NULL), DRAWBAR_OK);
     for (int i = 0; i < 3; i++)
         assert_true(fabs(R[i]) < 1e-10);
     assert_close(RF[0], -1.0 / t.W, 1e-20); /* dR1/dF = -1/W */
-    assert_int_equal(eq_unknowns(&t), 3);
+    assert_int_equal(dbi_eq_unknowns(&t), 3);
     double v[4] = {p.s_f, 0.0, p.theta_1r, p.s_r};
-    assert_int_equal(eq_eval(ws, &t, &s, &s, 2e4, v, R, NULL, NULL, NULL, NULL),
+    assert_int_equal(dbi_eq_eval(ws, &t, &s, &s, 2e4, v, R, NULL, NULL, NULL, NULL),
                      DRAWBAR_EINVAL);
     v[1] = WHEEL_THETA_MAX + 0.01;
-    assert_int_equal(eq_eval(ws, &t, &s, &s, 2e4, v, R, NULL, NULL, NULL, NULL),
+    assert_int_equal(dbi_eq_eval(ws, &t, &s, &s, 2e4, v, R, NULL, NULL, NULL, NULL),
                      DRAWBAR_EINVAL);
     double w[4] = {1.01, p.theta_1f, p.theta_1r, 1.0};
-    assert_int_equal(eq_eval(ws, &t, &s, &s, 2e4, w, R, NULL, NULL, NULL, NULL),
+    assert_int_equal(dbi_eq_eval(ws, &t, &s, &s, 2e4, w, R, NULL, NULL, NULL, NULL),
                      DRAWBAR_EINVAL);
     drawbar_tractor t2 = t;
     t2.drive = DRAWBAR_DRIVE_2WD;
-    assert_int_equal(eq_unknowns(&t2), 4);
+    assert_int_equal(dbi_eq_unknowns(&t2), 4);
 
     /* a very light tractor on a hard soil: tiny entry angles */
     drawbar_tractor light = t;
@@ -613,16 +613,16 @@ static void test_tyre_model_inputs(void **state)
      * kappa(sigma_max) = kappa_max */
     double k[4];
     const double km = 0.5, sm = 0.2, k0 = 6.0, re = 0.05;
-    assert_int_equal(tyre_schreiber_coefficients(km, sm, k0, re, k), 0);
+    assert_int_equal(dbi_tyre_schreiber_coefficients(km, sm, k0, re, k), 0);
     assert_close(k[0] - k[1], -re, 1e-12);
     assert_close(k[1] * k[2] - k[3], k0, 1e-9);
     assert_close(k[1] * k[2] * exp(-k[2] * sm) - k[3], 0.0, 1e-9);
     assert_close(k[0] - k[1] * exp(-k[2] * sm) - k[3] * sm, km, 1e-12);
     /* a curve can only peak below its tangent at the origin:
      * (kappa_max + rho_e) / (slope0 sigma_max) < 1/2 */
-    assert_int_equal(tyre_schreiber_coefficients(0.6, 0.2, 6.0, 0.1, k), -1);
-    assert_int_equal(tyre_schreiber_coefficients(-0.2, 0.2, 6.0, 0.1, k), -1);
-    assert_int_equal(tyre_schreiber_coefficients(0.5, 0.0, 6.0, 0.1, k), -1);
+    assert_int_equal(dbi_tyre_schreiber_coefficients(0.6, 0.2, 6.0, 0.1, k), -1);
+    assert_int_equal(dbi_tyre_schreiber_coefficients(-0.2, 0.2, 6.0, 0.1, k), -1);
+    assert_int_equal(dbi_tyre_schreiber_coefficients(0.5, 0.0, 6.0, 0.1, k), -1);
     drawbar_tractor ts = t;
     ts.wheel_model = DRAWBAR_WHEEL_SCHREIBER;
     drawbar_soil f = s;
@@ -647,16 +647,16 @@ static void test_tyre_model_inputs(void **state)
     wheel_spec w;
     drawbar_tractor tb = t;
     tb.wheel_model = DRAWBAR_WHEEL_NMODELS;
-    assert_int_equal(wheel_spec_init(&w, &tb, &s, &s, 1), DRAWBAR_EINVAL);
+    assert_int_equal(dbi_wheel_spec_init(&w, &tb, &s, &s, 1), DRAWBAR_EINVAL);
     tb.wheel_model = DRAWBAR_WHEEL_BRIXIUS;
     drawbar_soil noci = s;
     noci.CI = 0.0;
-    assert_int_equal(wheel_spec_init(&w, &tb, &s, &noci, 1), DRAWBAR_EINVAL);
-    assert_int_equal(wheel_spec_init(&w, &tb, &s, &s, 1), DRAWBAR_OK);
+    assert_int_equal(dbi_wheel_spec_init(&w, &tb, &s, &noci, 1), DRAWBAR_EINVAL);
+    assert_int_equal(dbi_wheel_spec_init(&w, &tb, &s, &s, 1), DRAWBAR_OK);
     /* multipass: the rear tyres run on soil compacted by the front ones,
      * CI_r = CI (1 + 1.8 exp(-0.11 B_n,f)) > CI */
     wheel_spec w0;
-    assert_int_equal(wheel_spec_init(&w0, &tb, &s, NULL, 1), DRAWBAR_OK);
+    assert_int_equal(dbi_wheel_spec_init(&w0, &tb, &s, NULL, 1), DRAWBAR_OK);
     assert_true(w.K_N > w0.K_N);
 
     /* the flexible tyre's inputs */

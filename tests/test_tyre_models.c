@@ -58,19 +58,19 @@ static void test_schreiber_coefficients(void **state)
 {
     (void)state;
     double k[4];
-    assert_int_equal(tyre_schreiber_coefficients(0.55, 0.25, 6.0, 0.08, k), 0);
+    assert_int_equal(dbi_tyre_schreiber_coefficients(0.55, 0.25, 6.0, 0.08, k), 0);
     double a = k[0], b = k[1], c = k[2], d = k[3];
     assert_close(a - b, -0.08, 1e-14);                              /* kappa(0) */
     assert_close(b * c - d, 6.0, 1e-12);                            /* kappa'(0) */
     assert_close(b * c * exp(-c * 0.25) - d, 0.0, 1e-12);           /* peak */
     assert_close(a - b * exp(-c * 0.25) - d * 0.25, 0.55, 1e-13);   /* kappa_max */
     /* no curve peaks above its tangent at the origin */
-    assert_int_equal(tyre_schreiber_coefficients(0.9, 0.3, 2.0, 0.1, k), -1);
+    assert_int_equal(dbi_tyre_schreiber_coefficients(0.9, 0.3, 2.0, 0.1, k), -1);
     for (double Bn = 10.0; Bn <= 80.0; Bn += 10.0) {
         double A = 1.0 - exp(-0.1 * Bn), rB = sqrt(Bn);
         double sm = log(13.2 * A * rB) / 7.5; /* kappa'(sm) = 0 */
         double km = 0.88 * A * (1.0 - exp(-7.5 * sm)) - 1.0 / Bn - 0.5 * sm / rB;
-        assert_int_equal(tyre_schreiber_coefficients(km, sm, 0.88 * A * 7.5 - 0.5 / rB,
+        assert_int_equal(dbi_tyre_schreiber_coefficients(km, sm, 0.88 * A * 7.5 - 0.5 / rB,
                                                      1.0 / Bn, k), 0);
         assert_close(k[0], 0.88 * A - 1.0 / Bn, 1e-12);
         assert_close(k[1], 0.88 * A, 1e-12);
@@ -92,13 +92,13 @@ static void test_schreiber_near_parabola(void **state)
     const double gap[] = {1e-2, 1e-4, 1e-6, 1e-8, 1e-10};
     for (size_t i = 0; i < sizeof gap / sizeof gap[0]; i++) {
         double Q = 0.5 - gap[i], km = Q * k0 * sm - re, k[4];
-        assert_int_equal(tyre_schreiber_coefficients(km, sm, k0, re, k), 0);
+        assert_int_equal(dbi_tyre_schreiber_coefficients(km, sm, k0, re, k), 0);
         double x = k[2] * sm, E = exp(-x);
         assert_true(x > 0.0 && isfinite(x));
         /* g(x) ~ 1/2 - x/12: x ~ 12 gap */
         assert_close(x / (12.0 * gap[i]), 1.0, 1e-3);
         double tol = 1e-14 / x + 1e-12;
-        /* in the form the wheel evaluates (tyre_empirical_eval):
+        /* in the form the wheel evaluates (dbi_tyre_empirical_eval):
          * kappa = b (1 - e^{-c s}) - d s - rho_e, kappa(0) = -rho_e */
         double kmax = k[1] * -expm1(-x) - k[3] * sm - re;
         assert_close(kmax, km, tol * k0 * sm);
@@ -118,19 +118,19 @@ static void test_empirical_derivatives(void **state)
     for (int m = 1; m < DRAWBAR_WHEEL_NMODELS; m++) {
         t.wheel_model = m;
         wheel_spec w;
-        assert_int_equal(wheel_spec_init(&w, &t, &soil, &soil, 1), 0);
+        assert_int_equal(dbi_wheel_spec_init(&w, &t, &soil, &soil, 1), 0);
         const double sl[] = {-0.2, -0.01, 0.03, 0.2, 0.7};
         for (size_t i = 0; i < sizeof sl / sizeof sl[0]; i++) {
             double s = sl[i], V = 23000.0;
             wheel_eval e, p, q;
-            wheel_spec_eval(NULL, &w, s, V, 1, &e);
+            dbi_wheel_spec_eval(NULL, &w, s, V, 1, &e);
             double hs = 1e-6, hv = 1e-3;
-            wheel_spec_eval(NULL, &w, s + hs, V, 0, &p);
-            wheel_spec_eval(NULL, &w, s - hs, V, 0, &q);
+            dbi_wheel_spec_eval(NULL, &w, s + hs, V, 0, &p);
+            dbi_wheel_spec_eval(NULL, &w, s - hs, V, 0, &q);
             assert_close(e.H_s, (p.H - q.H) / (2 * hs), 1e-5 * V);
             assert_close(e.M_s, (p.M - q.M) / (2 * hs), 1e-5 * V);
-            wheel_spec_eval(NULL, &w, s, V + hv, 0, &p);
-            wheel_spec_eval(NULL, &w, s, V - hv, 0, &q);
+            dbi_wheel_spec_eval(NULL, &w, s, V + hv, 0, &p);
+            dbi_wheel_spec_eval(NULL, &w, s, V - hv, 0, &q);
             assert_close(e.H_t, (p.H - q.H) / (2 * hv), 1e-7);
             assert_close(e.M_t, (p.M - q.M) / (2 * hv), 1e-7);
             assert_close(e.V_t, 1.0, 0.0);
@@ -216,17 +216,17 @@ static void test_brixius_multipass(void **state)
     drawbar_soil_preset_get("lete-sand", &soil);
     t.wheel_model = DRAWBAR_WHEEL_BRIXIUS;
     wheel_spec w;
-    assert_int_equal(wheel_spec_init(&w, &t, &soil, &soil, 1), 0);
+    assert_int_equal(dbi_wheel_spec_init(&w, &t, &soil, &soil, 1), 0);
     double d, h, de, df, hf, def;
-    tyre_geometry(&t, 1, &d, &h, &de);
-    tyre_geometry(&t, 0, &df, &hf, &def);
-    double Bnf = tyre_brixius_Bn(soil.CI, t.b_f, df, hf, def, tyre_static_load(&t, 0));
-    double Bnr = tyre_brixius_Bn(soil.CI * (1.0 + 1.8 * exp(-0.11 * Bnf)), t.b_r, d, h, de,
+    dbi_tyre_geometry(&t, 1, &d, &h, &de);
+    dbi_tyre_geometry(&t, 0, &df, &hf, &def);
+    double Bnf = dbi_tyre_brixius_Bn(soil.CI, t.b_f, df, hf, def, dbi_tyre_static_load(&t, 0));
+    double Bnr = dbi_tyre_brixius_Bn(soil.CI * (1.0 + 1.8 * exp(-0.11 * Bnf)), t.b_r, d, h, de,
                                  23000.0);
     assert_close(w.K_N / 23000.0, Bnr, 1e-12 * Bnr);
     /* the standard rear tyre at its static load on LETE sand (CI 600 kPa)
      * has B_n = 40 before the multipass */
-    double Bn0 = tyre_brixius_Bn(soil.CI, t.b_r, d, h, de, tyre_static_load(&t, 1));
+    double Bn0 = dbi_tyre_brixius_Bn(soil.CI, t.b_r, d, h, de, dbi_tyre_static_load(&t, 1));
     assert_close(Bn0, 40.0, 0.1);
 }
 
