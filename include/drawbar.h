@@ -5,14 +5,14 @@
  * wheel drive (MFWD) tractor on deformable soil: a Wong-Reece rigid wheel on
  * Bekker / Janosi-Hanamoto soil for each axle, the equilibrium of the chassis,
  * the driveline up to the engine and eta_T = eta_tr * eta_S * eta_M.  The
- * physics is specified in MODEL.md (N. Regazzi, PhD thesis, Bologna 2019);
+ * physics is described in doc/model.md (N. Regazzi, PhD thesis, Bologna 2019);
  * equation numbers such as (2.31) are the thesis's.
  *
  * If a function or type does not appear in this file it is not part of the
  * published API.
  *
  * Conventions
- *  - SI units everywhere: N, m, rad, Pa, s.  Field names carry MODEL.md's
+ *  - SI units everywhere: N, m, rad, Pa, s.  Field names carry doc/model.md's
  *    symbols; the unit of every field is given beside it.
  *  - Every function returns a status (DRAWBAR_OK == 0 on success) and fills
  *    caller-owned structs.  The library never prints, never exits and has no
@@ -58,8 +58,8 @@ enum drawbar_status {
     DRAWBAR_ENOMEM = 4,   /* an allocation failed */
     DRAWBAR_EUNKNOWN = 5, /* unknown name (parameter, preset) */
     DRAWBAR_ERANGE = 6    /* a requested point is outside the computable range
-                             (e.g. a wheel load no entry angle below 90 deg
-                             can carry) */
+                             (e.g. a wheel load no entry angle up to the
+                             model's largest, 1.4 rad = 80 deg, can carry) */
 };
 
 /* A short English description of a status code ("no equilibrium: ...").
@@ -112,7 +112,7 @@ DRAWBAR_API void drawbar_error_init(drawbar_error *err);
 
 /*
  * Every numeric input of a soil or a tractor is described by one entry of a
- * constant table: its name (MODEL.md's symbol, or an alias), SI unit,
+ * constant table: its name (doc/model.md's symbol, or an alias), SI unit,
  * physical range, and a one-line description.  Input-file readers, --set
  * style overrides and parameter sweeps use these tables so that names, units
  * and ranges are defined in one place.
@@ -144,7 +144,7 @@ typedef struct {
 } drawbar_param;
 
 /* ------------------------------------------------------------------------ */
-/* Soil (MODEL.md section 2 and 8)                                           */
+/* Soil (doc/model.md sections 2 and 9)                                      */
 /* ------------------------------------------------------------------------ */
 
 typedef struct {
@@ -157,7 +157,7 @@ typedef struct {
     double c_1;   /* theta_m = (c_1 + c_2 |s|) theta_1, (2.18), -            */
     double c_2;   /* see c_1, -                                              */
     double c_3;   /* rut recovery theta_2 = c_3 theta_1, (2.20), -, <= 0     */
-    /* Inputs of the empirical (cone-index) tyre models, MODEL.md section 10;
+    /* Inputs of the empirical (cone-index) tyre models, doc/model.md 10;
      * ignored by the Wong-Reece wheel.  0 means "not given". */
     double CI;    /* cone index, Pa; required > 0 by the empirical models
                      (drawbar_solve checks it when one is selected)         */
@@ -209,7 +209,7 @@ DRAWBAR_API const drawbar_soil_preset *drawbar_soil_presets(size_t *count);
 DRAWBAR_API int drawbar_soil_preset_get(const char *name, drawbar_soil *soil);
 
 /* ------------------------------------------------------------------------ */
-/* Tractor (MODEL.md sections 2, 4, 7, 9)                                    */
+/* Tractor (doc/model.md sections 2, 4, 7, 9)                                */
 /* ------------------------------------------------------------------------ */
 
 typedef struct {
@@ -227,7 +227,7 @@ typedef struct {
     int drive;     /* enum drawbar_drive: DRAWBAR_DRIVE_MFWD (0, default)
                       or DRAWBAR_DRIVE_2WD (front axle disengaged, its
                       wheels towed: M_f = 0 and s_f free)                   */
-    /* ---- tyre models (MODEL.md section 10 and the flexible tyre) ---- */
+    /* ---- tyre models (doc/model.md section 10 and the flexible tyre) ---- */
     int wheel_model; /* enum drawbar_wheel_model: DRAWBAR_WHEEL_WONG_REECE
                         (0, default), or an empirical cone-index model     */
     /* Tyre geometry per axle (front _f, rear _r), used by the empirical
@@ -257,7 +257,7 @@ typedef struct {
  * the net and gross traction ratios NT, GT of a mobility number (entry
  * angles and sinkage undefined: drawbar_point.geometry_defined == 0). */
 enum drawbar_wheel_model {
-    DRAWBAR_WHEEL_WONG_REECE = 0, /* rigid (or flexible) wheel, MODEL.md 3 */
+    DRAWBAR_WHEEL_WONG_REECE = 0, /* rigid or flexible wheel, doc/model.md 3 */
     DRAWBAR_WHEEL_BRIXIUS = 1,    /* Brixius / ASABE D497, (1.15)-(1.18),
                                      rear tyres on the front's ruts
                                      (multipass cone index)                */
@@ -327,11 +327,12 @@ typedef struct {
     int quad_power;     /* end-point substitution exponent p (u = t^p), 1..8;
                            default 3 (1 = plain Gauss-Legendre).  With the
                            defaults the wheel integrals are accurate to
-                           ~1e-12 relative for entry angles up to 0.5 rad
-                           and ~1e-8 at 0.9 rad and full slip; raise
-                           quad_nodes for such extreme sinkage */
+                           ~1e-11 relative for entry angles up to 0.5 rad,
+                           ~1e-8 at 0.9 rad and ~4e-7 at 1.4 rad (worst
+                           over slips -0.3..1, doc/model.md section 3);
+                           raise quad_nodes for such extreme sinkage */
     double tol;         /* residual tolerance: |R1|/W, |R2|/W, |R3|/(W r_r)
-                           must all be below it; default 1e-10 (MODEL.md
+                           must all be below it; default 1e-10 (doc/model.md
                            asks for 1e-9) */
     int max_iter;       /* Newton iterations per attempt; default 50 */
     int method;         /* enum drawbar_method */
@@ -357,7 +358,7 @@ DRAWBAR_API unsigned long long drawbar_solver_evaluations(const drawbar_solver *
 DRAWBAR_API void drawbar_solver_reset_counters(drawbar_solver *solver);
 
 /* ------------------------------------------------------------------------ */
-/* One rigid wheel (MODEL.md section 3)                                      */
+/* One rigid wheel (doc/model.md section 3)                                  */
 /* ------------------------------------------------------------------------ */
 
 /* Forces on ONE wheel (not an axle). */
@@ -374,20 +375,21 @@ typedef struct {
 } drawbar_wheel;
 
 /* Integrate (2.10), (2.11) for one wheel of radius r and contact width b at
- * slip s (-1 < s <= 1) and entry angle theta_1 (0 < theta_1 < pi/2). */
+ * slip s (-1 < s <= 1) and entry angle theta_1 (0 < theta_1 <= 1.4 rad, the
+ * model's largest entry angle; DRAWBAR_EINVAL outside). */
 DRAWBAR_API int drawbar_wheel_forces(drawbar_solver *solver, double r, double b,
                          const drawbar_soil *soil, double s, double theta_1,
                          drawbar_wheel *out);
 
 /* Single-wheel test rig: find the entry angle at which the wheel carries
  * the vertical load V (N) at slip s, then fill *out.  DRAWBAR_ERANGE when no
- * entry angle below 90 degrees carries that load. */
+ * entry angle up to 1.4 rad (80 degrees) carries that load. */
 DRAWBAR_API int drawbar_wheel_solve_load(drawbar_solver *solver, double r, double b,
                              const drawbar_soil *soil, double s, double V,
                              drawbar_wheel *out);
 
 /* ------------------------------------------------------------------------ */
-/* Operating point of the tractor (MODEL.md sections 4, 5)                   */
+/* Operating point of the tractor (doc/model.md sections 4, 5)               */
 /* ------------------------------------------------------------------------ */
 
 typedef struct {
@@ -454,7 +456,8 @@ DRAWBAR_API int drawbar_solve(drawbar_solver *solver, const drawbar_tractor *t,
 /* The same equilibrium with the driven slip imposed and the pull left free:
  * F_DP(slip) along the equilibrium.  The imposed slip is s_f in MFWD (s_r
  * follows from (2.8)) and s_r in 2WD (s_f of the towed wheels is solved
- * for); -1 < slip <= 1. */
+ * for); -0.9 < slip <= 1, and in MFWD also s_r > -0.9 (DRAWBAR_EINVAL
+ * below: a wheel turning backwards is outside the model). */
 DRAWBAR_API int drawbar_solve_slip(drawbar_solver *solver, const drawbar_tractor *t,
                        const drawbar_soil *soil_front,
                        const drawbar_soil *soil_rear, double s_f,
@@ -478,13 +481,14 @@ DRAWBAR_API int drawbar_traction_limit(drawbar_solver *solver, const drawbar_tra
  * tyres; else 0 (also for NULL arguments). */
 DRAWBAR_API int drawbar_front_unloaded(const drawbar_tractor *t, const drawbar_point *p);
 
-/* Efficiencies (2.23), (2.27), (2.29) and the driveline identity of MODEL.md
- * section 5, from a point whose slips and axle forces are filled.  Used by
- * drawbar_solve; public so that users can check measured data. */
+/* Efficiencies (2.23), (2.27), (2.29) and the driveline identity of
+ * doc/model.md section 5, from a point whose slips and axle forces are
+ * filled.  Used by drawbar_solve; public so that users can check measured
+ * data. */
 DRAWBAR_API void drawbar_efficiencies(const drawbar_tractor *t, drawbar_point *p);
 
 /* ------------------------------------------------------------------------ */
-/* Driveline and engine (MODEL.md section 6, (2.9), (2.22))                  */
+/* Driveline and engine (doc/model.md section 6, (2.9), (2.22))              */
 /* ------------------------------------------------------------------------ */
 
 typedef struct {
@@ -559,7 +563,7 @@ DRAWBAR_API int drawbar_gradient(drawbar_solver *solver, const drawbar_tractor *
                      const char *const *names, double *d_eta);
 
 /* ------------------------------------------------------------------------ */
-/* Tyre models (MODEL.md section 10) and the flexible tyre                   */
+/* Tyre models (doc/model.md section 10) and the flexible tyre               */
 /* ------------------------------------------------------------------------ */
 
 /* Name of a wheel model ("wong-reece", "brixius", "wismer-luth", "zoz",
@@ -597,11 +601,11 @@ typedef struct {
 DRAWBAR_API int drawbar_flexible_tyre_info(const drawbar_tractor *t, const drawbar_soil *soil,
                                int axle, drawbar_flexible_tyre *out);
 
-/* ---- calibration (MODEL.md section 8): declarations below this line ---- */
+/* ---- calibration (doc/model.md section 8): declarations below ----------- */
 
 /*
  * Calibration and validation against drawbar tests and single-wheel tests
- * (MODEL.md section 8, thesis section 2.4).
+ * (doc/model.md section 8, thesis section 2.4).
  *
  * The nine calibration parameters are the eight soil parameters c_1, c_2,
  * n, k_c, k_phi, c, phi, j_0 (one soil under all tyres) and the tractor's
@@ -1216,11 +1220,11 @@ DRAWBAR_API int drawbar_circulation_get(const drawbar_tractor *t, const drawbar_
 
 /* ---- end of the tractor-at-work declarations ---------------------------- */
 
-/* ---- design study (MODEL.md section 7): declarations below this line --- */
+/* ---- design study (doc/model.md section 7): declarations below ---------- */
 
 /*
- * The design study of MODEL.md section 7: a full-factorial sweep of tractor
- * parameters at constant pull (or each configuration at its own sweet
+ * The design study of doc/model.md section 7: a full-factorial sweep of
+ * tractor parameters at constant pull (or each configuration at its own sweet
  * spot), the gradient of eta_T, eta_S, eta_M with respect to the scaled
  * parameters x* = (x - x_mid) / ((x_max - x_min) / 2) at every
  * configuration, its direction cosines (2.33)-(2.36), the reduced
@@ -1246,7 +1250,7 @@ enum drawbar_efficiency {
 enum drawbar_gradient_method {
     DRAWBAR_GRADIENT_IMPLICIT = 0, /* drawbar_gradient: no extra solves     */
     DRAWBAR_GRADIENT_CENTRAL = 1,  /* central differences of re-solved
-                                      points at x* +- delta (MODEL.md 7)   */
+                                      points at x* +- delta (doc/model.md 7) */
     DRAWBAR_GRADIENT_NONE = 2      /* no gradients                         */
 };
 
@@ -1286,7 +1290,7 @@ typedef struct {
 } drawbar_study_spec;
 
 /*
- * The thesis's study (MODEL.md section 7): tractor preset "standard", soil
+ * The thesis's study (doc/model.md section 7): tractor preset "standard", soil
  * "lete-sand" front and rear, F_DP = 27.5 kN, K_M 0.3-0.8, B 2.5-3.5 m,
  * K_W 0.7-1.0, L 0-0.07, h 0.3-0.7 m on 8 levels each (32768
  * configurations), implicit gradients, default solver options.

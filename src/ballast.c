@@ -1,7 +1,7 @@
 /*
  * ballast.c -- ballast advice: how much mass, at the front weight carrier or
  * at the rear, turns a tractor's static split K_M into the optimum for a
- * given pull (MODEL.md section 7, "Optimal mass distribution": a K_M below
+ * given pull (doc/model.md section 7, "Optimal mass distribution": a K_M below
  * the current one means front ballast, above it rear ballast).
  *
  * Adding a mass m at a distance d ahead of the front axle changes the

@@ -1,7 +1,7 @@
 /*
  * calibration.c -- calibration and validation of the soil parameters and
  * the transmission efficiency against drawbar tests and single-wheel tests
- * (MODEL.md section 8, thesis section 2.4: "reverse engineering" by least
+ * (doc/model.md section 8, thesis section 2.4: "reverse engineering" by least
  * squares between simulated and measured eta_T versus F_DP/W).
  *
  * The objective, the bound transform, the multistart and the standard

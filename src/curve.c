@@ -1,7 +1,7 @@
 /*
  * curve.c -- the efficiency curve eta_T(F_DP) from zero pull to the traction
  * limit, the wind-up band, and the sweet operating spot where eta_T peaks
- * (MODEL.md section 1 and 5).
+ * (doc/model.md section 1 and 5).
  *
  * The sweet spot is a proper 1-D maximisation: every solved point carries
  * d eta_T / dF_DP from implicit differentiation of the equilibrium

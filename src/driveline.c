@@ -1,5 +1,5 @@
 /*
- * driveline.c -- from the axles to the engine, MODEL.md section 6, (2.9),
+ * driveline.c -- from the axles to the engine, doc/model.md section 6, (2.9),
  * and the power delivery efficiency as the engine sees it (2.22).
  */
 #include <math.h>

@@ -1,5 +1,5 @@
 /*
- * efficiency.c -- power delivery efficiency of the tractor, MODEL.md
+ * efficiency.c -- power delivery efficiency of the tractor, doc/model.md
  * section 5: K_P (2.27), K_T, eta_S and eta_M (2.29), eta_T (2.23), and the
  * driveline form of eta_T that checks them.
  *
@@ -62,7 +62,8 @@ void drawbar_efficiencies(const drawbar_tractor *t, drawbar_point *p)
     double Mt = p->M_r + p->M_f;
     p->K_T = (Mt != 0.0) ? p->M_r / Mt : NAN;
     p->eta_M = eta_motion(t, p);
-    /* MODEL.md section 5: eta_T = eta_tr F (1 - s_r) / (M_r/r_r + M_f (L+1)/r_f) */
+    /* doc/model.md section 5:
+     * eta_T = eta_tr F (1 - s_r) / (M_r/r_r + M_f (L+1)/r_f) */
     p->eta_T_direct = t->eta_tr * p->F_DP * (1.0 - p->s_r)
                       / (p->M_r / t->r_r + p->M_f * q / t->r_f);
     p->windup = (p->s_f > 0.0 && p->s_r < 0.0);

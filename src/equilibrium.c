@@ -1,5 +1,5 @@
 /*
- * equilibrium.c -- the tractor on level ground at constant speed, MODEL.md
+ * equilibrium.c -- the tractor on level ground at constant speed, doc/model.md
  * section 4: kinematics (2.8), chassis equilibrium (2.1) and the system
  * (2.31).
  *
@@ -453,8 +453,6 @@ static double bekker_theta(double r, double b, const drawbar_soil *s, double V)
     return th;
 }
 
-/* A cold start: static loads with the load transfer of a pull at hitch
- * height h, and low slips (towed front wheels skid a little). */
 /* 2WD: the towed front wheels carry their share Vw of the load with no
  * torque.  A damped 2x2 Newton on one wheel for (s_f, q_f) gives a start
  * that the full system reaches from; on deep soil the towed wheel skids far
@@ -489,6 +487,8 @@ static void towed_start(const sysctx *c, double Vw, double *s, double *q)
     }
 }
 
+/* A cold start: static loads with the load transfer of a pull at hitch
+ * height h, and low slips (towed front wheels skid a little). */
 static void cold_start(const sysctx *c, double F, double *u)
 {
     const drawbar_tractor *t = c->t;

@@ -1,6 +1,6 @@
 /*
  * field.c -- the tractor at work: the operating point of tractor, engine,
- * gear and implement together (MODEL.md section 6, (2.9), (2.22)), the
+ * gear and implement together (doc/model.md section 6, (2.9), (2.22)), the
  * implement draft of ASABE D497, fuel per hour, per hectare and per unit
  * of drawbar work, the best gear for a job, and the power circulating in
  * the driveline.

@@ -1,7 +1,7 @@
 /*
  * sensitivity.c -- derivatives of the efficiencies with respect to the
  * tractor's construction parameters at constant pull, for the design study's
- * gradient and direction cosines (MODEL.md section 7, (2.33)-(2.36)).
+ * gradient and direction cosines (doc/model.md section 7, (2.33)-(2.36)).
  *
  * Implicit differentiation.  On the equilibrium R(x, q) = 0 (the scaled
  * (2.31)), dx/dq = -J^-1 dR/dq, and for eta(x, q)

@@ -1,8 +1,8 @@
 /*
  * soil.c -- the soil parameters of the Wong-Reece wheel model: their
  * descriptor table (names, SI units, physical ranges), set/get by name, a
- * whole-soil check, and the soil presets of the thesis (MODEL.md section 8,
- * Tables 2.1, 3.1 and 3.3).
+ * whole-soil check, and the soil presets of the thesis (doc/model.md
+ * section 9, Tables 2.1, 3.1 and 3.3).
  *
  * Everything here is constant data or a pure function of its arguments: no
  * global or static mutable state.
@@ -38,7 +38,7 @@ static const drawbar_param soil_params[] = {
      1, DRAWBAR_PARAM_PRIMARY, "ratio"},
     {"c_3", "-", "rut recovery ratio theta_2 = c_3 theta_1, (2.20)", -1.0,
      0.0, 0, 0, DRAWBAR_PARAM_PRIMARY, "ratio"},
-    /* the empirical tyre models (MODEL.md section 10); 0 = not given */
+    /* the empirical tyre models (doc/model.md section 10); 0 = not given */
     {"CI", "Pa", "cone index (empirical tyre models; 0: not given)", 0.0, 1e8,
      0, 0, DRAWBAR_PARAM_PRIMARY, "pressure"},
     {"schreiber_kappa_max", "-",
@@ -179,7 +179,7 @@ int drawbar_soil_check(const drawbar_soil *soil, char *msg, size_t msglen)
     return DRAWBAR_OK;
 }
 
-/* Soil presets: MODEL.md section 8.  The loams were fitted by the thesis
+/* Soil presets: doc/model.md section 9.  The loams were fitted by the thesis
  * together with the transmission efficiency eta_tr of the tractor tested on
  * them; c_3 is not listed for them and takes the thesis's -0.125
  * (section 2.1.2). */

@@ -3,10 +3,11 @@
  * with the end-point substitution used on every piece of the contact arc.
  *
  * Why a substitution: the normal stress behaves like (theta_1 - theta)^n at
- * the entry angle and like (theta - theta_2)^n at the exit (MODEL.md section
- * 3), with non-integer n.  Plain Gauss-Legendre converges only algebraically
- * on such end points.  With u = t^p the integrand in t behaves like
- * t^(p(n+1)-1), smooth enough for p = 4 that 14 nodes reach ~1e-12.
+ * the entry angle and like (theta - theta_2)^n at the exit (doc/model.md
+ * section 3), with non-integer n.  Plain Gauss-Legendre converges only
+ * algebraically on such end points.  With u = t^p the integrand in t behaves
+ * like t^(p(n+1)-1), smooth enough with the default p = 3 that 14 nodes reach
+ * ~1e-11 relative for entry angles up to 0.5 rad (table in doc/model.md 3).
  */
 #include <math.h>
 #include <stdio.h>

@@ -22,7 +22,7 @@ const char *drawbar_strerror(int status)
         return "unknown name (parameter or preset)";
     case DRAWBAR_ERANGE:
         return "out of the computable range (e.g. a wheel load that no "
-               "entry angle below 90 degrees can carry)";
+               "entry angle up to 1.4 rad, 80 degrees, can carry)";
     default:
         return "unknown status";
     }

@@ -1,5 +1,5 @@
 /*
- * study.c -- the design study of MODEL.md section 7 (thesis sections 2.2,
+ * study.c -- the design study of doc/model.md section 7 (thesis sections 2.2,
  * 2.3, 3.3): a full-factorial sweep of tractor parameters at constant pull,
  * gradients and direction cosines (2.33)-(2.36), the reduced regression
  * model (3.1) and the 1-D optimum of eta_T over one parameter, on which the
@@ -33,7 +33,7 @@ void drawbar_study_default(drawbar_study_spec *spec)
         const char *name;
         double min, max;
     } thesis[5] = {
-        /* MODEL.md section 7, "The grid" */
+        /* doc/model.md section 7, "The grid" */
         {"K_M", 0.3, 0.8}, {"B", 2.5, 3.5}, {"K_W", 0.7, 1.0},
         {"L", 0.0, 0.07},  {"h", 0.3, 0.7},
     };
@@ -341,7 +341,7 @@ static int gradient_config(drawbar_solver *ws, const drawbar_study_spec *spec,
         }
         return DRAWBAR_OK;
     }
-    /* central differences of re-solved points at x* +- delta (MODEL.md 7),
+    /* central differences of re-solved points at x* +- delta (doc/model.md 7),
      * warm-started from the centre; the pull of the centre is held */
     for (int k = 0; k < np; k++) {
         double half = 0.5 * (spec->params[k].max - spec->params[k].min);

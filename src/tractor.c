@@ -2,7 +2,7 @@
  * tractor.c -- the construction parameters of an MFWD tractor: descriptor
  * table (primary values, aliases, derived values), set/get by name, a
  * whole-tractor check, K_W and tau_d, and the tractor presets of the thesis
- * (MODEL.md sections 7 and 9, Tables 2.2, 2.4, 2.5).
+ * (doc/model.md sections 7 and 9, Tables 2.2, 2.4, 2.5).
  *
  * Everything here is constant data or a pure function of its arguments: no
  * global or static mutable state.
@@ -303,7 +303,7 @@ double drawbar_tractor_tau_d(const drawbar_tractor *t)
 
 /*
  * Unloaded radius of a tyre from its designation WIDTH/ASPECT R RIM:
- * rim diameter / 2 + aspect ratio * section width (MODEL.md section 9).
+ * rim diameter / 2 + aspect ratio * section width (doc/model.md section 9).
  * Kinetic rolling radius of the front tyre = its unloaded radius times the
  * ratio given rear rolling radius / rear unloaded radius.
  */

@@ -1,6 +1,6 @@
 /*
  * tyre_models.c -- the empirical (cone-index) tyre models of the thesis's
- * literature review, MODEL.md section 10, for comparison with the
+ * literature review, doc/model.md section 10, for comparison with the
  * Wong-Reece wheel: Brixius (ASAE/ASABE D497), Wismer & Luth, Zoz &
  * Brixius and Schreiber & Kutzbach.
  *
@@ -19,10 +19,10 @@
  * Negative slip (a skidding wheel, e.g. the rear axle in the wind-up band)
  * is outside the published fits, which are for driven wheels.  The
  * saturating terms 1 - exp(-c s) are extended as odd functions of the slip,
- * sign(s) (1 - exp(-c |s|)), like the sign-symmetric shear law of MODEL.md
- * section 3: the traction of a braked tyre saturates instead of growing
- * exponentially, and the curve keeps a continuous slope at s = 0 (what
- * Newton's method needs).  Terms linear in s are kept as published.  For
+ * sign(s) (1 - exp(-c |s|)), like the sign-symmetric shear law of
+ * doc/model.md section 3: the traction of a braked tyre saturates instead
+ * of growing exponentially, and the curve keeps a continuous slope at s = 0
+ * (what Newton's method needs).  Terms linear in s are kept as published.  For
  * s >= 0 every formula is exactly the published one (drawbar_tyre_ratios).
  *
  * Sources:
@@ -190,9 +190,9 @@ int drawbar_tyre_ratios(int model, double N, double s, double *GT, double *NT,
  * Net traction ratio kappa(sigma) = a - b exp(-c sigma) - d sigma (1.27),
  * rolling resistance ratio rho(sigma) = rho_e + rho_slope sigma.  The
  * thesis's transcription of the chain from the factors to a, b, c, d
- * (1.35)-(1.41) is garbled (MODEL.md section 10), so a, b, c, d are derived
- * here from the four characteristic coefficients of the curve, which fix
- * them uniquely:
+ * (1.35)-(1.41) is garbled (doc/model.md sections 10, 14), so a, b, c, d
+ * are derived here from the four characteristic coefficients of the curve,
+ * which fix them uniquely:
  *
  *   kappa(0)        = a - b                = -rho_e
  *   kappa'(0)       = b c - d              =  slope0

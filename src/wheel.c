@@ -1,5 +1,5 @@
 /*
- * wheel.c -- one rigid wheel on deformable soil (Wong-Reece), MODEL.md
+ * wheel.c -- one rigid wheel on deformable soil (Wong-Reece), doc/model.md
  * section 3: the normal stress (2.12), shear displacement (2.16), shear
  * stress (2.14) and the three contact-arc integrals (2.10), (2.11), with
  * their derivatives with respect to slip and entry angle for Newton's method.
@@ -23,8 +23,9 @@
  *
  * Sharing.  Measured from their singular ends with the same u, the node of
  * the rear piece has theta_eq equal to the angle of the front node: the rear
- * sigma is the front sigma at the same k (MODEL.md's corrected theta_eq).  The
- * unsplit case evaluates the Bekker law once per pair of nodes.
+ * sigma is the front sigma at the same k (the corrected theta_eq of
+ * doc/model.md section 3).  The unsplit case evaluates the Bekker law once
+ * per pair of nodes.
  */
 #include <math.h>
 #include <string.h>
@@ -90,7 +91,8 @@ static void sigma_at(const wctx *c, double alpha, double dalpha_da, sigma_node *
 
 /* Add one node at theta = theta_1 gamma with weight W (in theta) to the sums:
  * shear displacement (2.16), Janosi-Hanamoto shear (2.14) in the
- * sign-symmetric form of MODEL.md, and the integrands of (2.10), (2.11). */
+ * sign-symmetric form of doc/model.md 3, and the integrands of (2.10), (2.11).
+ */
 static void node_add(const wctx *c, double gamma, double dgamma_da, double W,
                      double dW_da, const sigma_node *sn, double st, double ct,
                      double dsin, double dcos, sums *S)
@@ -133,7 +135,7 @@ static void node_add(const wctx *c, double gamma, double dgamma_da, double W,
     S->M_s += W * tau_s;
 }
 
-/* Equivalent angle of the rear region (MODEL.md's corrected theta_eq), in
+/* Equivalent angle of the rear region (corrected theta_eq, doc/model.md 3), in
  * gamma: alpha = 1 - (gamma - c_3) / (a - c_3) * (1 - a), and d alpha / d a
  * for a node that moves with da by dgamma_da. */
 static void rear_alpha(const wctx *c, double gamma, double dgamma_da,
@@ -400,7 +402,7 @@ int dbi_wheel_spec_init(wheel_spec *w, const drawbar_tractor *t,
     switch (w->model) {
     case DRAWBAR_WHEEL_BRIXIUS:
         if (axle == 1 && soil_front) {
-            /* Multipass (Brixius 1987; thesis, MODEL.md section 10): the
+            /* Multipass (Brixius 1987; thesis, doc/model.md section 10): the
              * rear tyres run in the ruts of the front ones, on soil the
              * front pass has compacted: CI_r = CI (1 + 1.8 exp(-0.11 B_n,f)).
              * B_n,f is the front tyre's at its STATIC load (not the current
