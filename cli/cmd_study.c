@@ -332,7 +332,7 @@ static int write_sweep(outdir *od, const drawbar_study_spec *spec,
     fputs(",status\n", o.f);
     fclose(h);
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(spec->threads > 0 ? spec->threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) num_threads(drawbar_thread_count(spec->threads, CHUNKS))
 #endif
     for (int c = 0; c < CHUNKS; c++) {
         char buf[LINE];

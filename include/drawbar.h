@@ -1636,6 +1636,19 @@ DRAWBAR_API int drawbar_tyre_pressure_advice(drawbar_solver *solver,
                                  const drawbar_tyre_pressure_options *opts,
                                  drawbar_tyre_pressure_result *out);
 
+/* ------------------------------------------------------------------------ */
+/* Threads                                                                   */
+/* ------------------------------------------------------------------------ */
+
+/* The most threads a parallel loop of drawbar starts. */
+#define DRAWBAR_MAX_THREADS 256
+
+/* Threads for a parallel loop over work_items items: requested when > 0,
+ * else OpenMP's default (OMP_NUM_THREADS, or one per processor); never more
+ * than DRAWBAR_MAX_THREADS or work_items, at least 1 (always 1 in a build
+ * without OpenMP).  Every parallel loop of drawbar takes its count here. */
+DRAWBAR_API int drawbar_thread_count(int requested, size_t work_items);
+
 #ifdef __cplusplus
 }
 #endif

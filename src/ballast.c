@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "roots.h"
 
 void drawbar_ballast_options_default(drawbar_ballast_options *o)
 {
@@ -93,6 +94,12 @@ static double path_eta(const path *pa, double m, drawbar_point *p, int *status)
     return rc == DRAWBAR_OK ? p->eta_T : -INFINITY;
 }
 
+static double path_eta_at(double m, void *ctx)
+{
+    drawbar_point p;
+    return path_eta(ctx, m, &p, NULL);
+}
+
 /* Maximise eta_T along the path over m in [0, m_max]: a scan of 21 masses,
  * then golden-section search to 0.01 kg around the best. */
 static double path_best(const path *pa, double m_max)
@@ -109,23 +116,9 @@ static double path_best(const path *pa, double m_max)
     }
     double a = ms[ib > 0 ? ib - 1 : 0], b = ms[ib < NS - 1 ? ib + 1 : NS - 1];
     double xb = ms[ib], fb = fs[ib];
-    const double gr = 0.5 * (sqrt(5.0) - 1.0);
-    double c = b - gr * (b - a), d = a + gr * (b - a);
-    double fc = path_eta(pa, c, &p, NULL), fd = path_eta(pa, d, &p, NULL);
-    for (int it = 0; it < 100 && b - a > 0.01; it++) {
-        if (fc >= fd) {
-            b = d; d = c; fd = fc;
-            c = b - gr * (b - a);
-            fc = path_eta(pa, c, &p, NULL);
-        } else {
-            a = c; c = d; fc = fd;
-            d = a + gr * (b - a);
-            fd = path_eta(pa, d, &p, NULL);
-        }
-    }
-    if (fc > fb) { fb = fc; xb = c; }
-    if (fd > fb)
-        xb = d;
+    if (a < b)
+        dbi_golden_max(path_eta_at, (void *)pa, &a, &b, 0.01, 0.0, 100, &xb,
+                       &fb, NULL);
     return xb;
 }
 
@@ -139,6 +132,27 @@ static void finish_move(const path *pa, double m, drawbar_ballast_move *mv)
     mv->K_M_target = opt_split(pa, m, &k, &p) == DRAWBAR_OK ? k : NAN;
     memset(&mv->point, 0, sizeof mv->point);
     path_eta(pa, m, &mv->point, &mv->status);
+}
+
+/* g(m) = K_M'(m) - K_M_opt(W'(m)) of the path; failed: no optimum. */
+typedef struct {
+    const path *pa;
+    int failed;
+} split_ctx;
+
+static int split_gap(double m, void *ctx, double *g)
+{
+    split_ctx *c = ctx;
+    double km;
+    drawbar_point pm;
+    drawbar_tractor tb;
+    if (opt_split(c->pa, m, &km, &pm) != DRAWBAR_OK) {
+        c->failed = 1;
+        return DRAWBAR_ENOEQUIL;
+    }
+    ballasted(c->pa, m, &tb);
+    *g = tb.K_M - km;
+    return DRAWBAR_OK;
 }
 
 /*
@@ -186,30 +200,13 @@ static int advise_side(path *pa, int dir, double k_now_opt, double m_cap,
     gb = tb.K_M - kopt_b;
     double root = NAN;
     if (ga * gb < 0.0) {
-        int side = 0;
-        for (int it = 0; it < 100; it++) {
-            double m = (a * gb - b * ga) / (gb - ga);
-            if (!(m > a && m < b))
-                m = 0.5 * (a + b);
-            double km;
-            drawbar_point pm;
-            if (opt_split(pa, m, &km, &pm) != DRAWBAR_OK)
-                return DRAWBAR_ENOEQUIL;
-            ballasted(pa, m, &tb);
-            double gm = tb.K_M - km;
-            if (gm * ga > 0.0) {
-                a = m; ga = gm;
-                if (side == 1) gb *= 0.5;
-                side = 1;
-            } else {
-                b = m; gb = gm;
-                if (side == -1) ga *= 0.5;
-                side = -1;
-            }
-            if (b - a < 1e-3 || gm == 0.0)
-                break;
-        }
-        root = 0.5 * (a + b);
+        const dbi_root_opts o = {1e-3, 0.0, 0.0, 100, 0};
+        split_ctx sc = {pa, 0};
+        double lo = a, hi = b;
+        dbi_root_illinois(split_gap, &sc, &lo, &hi, ga, gb, &o, &root, NULL);
+        if (sc.failed)
+            return DRAWBAR_ENOEQUIL;
+        root = 0.5 * (lo + hi);
     } else {
         root = m_end; /* the optimum lies at or beyond the interval's end */
     }
@@ -409,34 +406,34 @@ static void press_offer(press_best *b, double eta, double pf, double pr)
     }
 }
 
+/* One axle's pressure search: axle k at x, the other at `other`. */
+typedef struct {
+    press_ctx *c;
+    press_best *b;
+    int k;
+    double other;
+} press_axis;
+
+/* eta_T with axle k's pressure at x; the point is offered to b. */
+static double press_eta_axis(double x, void *ctx)
+{
+    press_axis *a = ctx;
+    drawbar_point p;
+    double pf = a->k == 0 ? x : a->other, pr = a->k == 0 ? a->other : x;
+    double eta = press_eta(a->c, pf, pr, &p, NULL);
+    press_offer(a->b, eta, pf, pr);
+    return eta;
+}
+
 /* Golden-section search of axle k's pressure in [lo, hi], the other at
  * b->p[1-k], to tol; every point is offered to b. */
 static void press_golden(press_ctx *c, press_best *b, int k, double lo,
                          double hi, double tol)
 {
-    const double gr = 0.5 * (sqrt(5.0) - 1.0);
-    drawbar_point p;
-    double other = b->p[1 - k];
-    double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
-#define AT(x) (k == 0 ? press_eta(c, (x), other, &p, NULL) \
-                      : press_eta(c, other, (x), &p, NULL))
-    double f1 = AT(x1), f2 = AT(x2);
-    press_offer(b, f1, k == 0 ? x1 : other, k == 0 ? other : x1);
-    press_offer(b, f2, k == 0 ? x2 : other, k == 0 ? other : x2);
-    for (int it = 0; it < 200 && hi - lo > tol; it++) {
-        if (f1 >= f2) {
-            hi = x2; x2 = x1; f2 = f1;
-            x1 = hi - gr * (hi - lo);
-            f1 = AT(x1);
-            press_offer(b, f1, k == 0 ? x1 : other, k == 0 ? other : x1);
-        } else {
-            lo = x1; x1 = x2; f1 = f2;
-            x2 = lo + gr * (hi - lo);
-            f2 = AT(x2);
-            press_offer(b, f2, k == 0 ? x2 : other, k == 0 ? other : x2);
-        }
-    }
-#undef AT
+    press_axis ax = {c, b, k, b->p[1 - k]};
+    double xb = lo, fb = -INFINITY;
+    dbi_golden_max(press_eta_axis, &ax, &lo, &hi, tol, 0.0, 200, &xb, &fb,
+                   NULL);
 }
 
 int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,

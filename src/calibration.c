@@ -1215,8 +1215,7 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
         drawbar_calib_result_free(res);
         return DRAWBAR_ENOMEM;
     }
-    int nt = spec->threads > 0 ? spec->threads : omp_get_max_threads();
-    nt = nt > ns ? ns : nt; /* NOLINT(clang-analyzer-deadcode.DeadStores): read by num_threads() */
+    int nt = drawbar_thread_count(spec->threads, (size_t)ns); /* NOLINT(clang-analyzer-deadcode.DeadStores): read by num_threads() */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
     for (int k = 0; k < ns; k++)
         run_start(spec, scale, k, &sr[k]);

@@ -14,41 +14,48 @@
 #include <string.h>
 
 #include "internal.h"
+#include "roots.h"
+
+/* The sweet-spot search: the solved points at the bracket ends (a: d
+ * eta_T / dF > 0, b: not) and the newest one. */
+typedef struct {
+    drawbar_solver *ws;
+    const drawbar_tractor *t;
+    const drawbar_soil *sf, *sr;
+    drawbar_point a, b, m;
+    int rc; /* the failed solve's status */
+} sweet_ctx;
+
+/* d eta_T / dF at the pull F, warm-started from the point at a. */
+static int sweet_deriv(double F, void *ctx, double *d)
+{
+    sweet_ctx *c = ctx;
+    int rc = drawbar_solve(c->ws, c->t, c->sf, c->sr, F, &c->a, &c->m);
+    if (rc)
+        return c->rc = rc;
+    *d = c->m.deta_T_dF;
+    if (*d > 0.0)
+        c->a = c->m;
+    else
+        c->b = c->m;
+    return DRAWBAR_OK;
+}
 
 /* Zero of d eta_T/dF between two solved points a (> 0) and b (<= 0). */
 static int sweet_refine(drawbar_solver *ws, const drawbar_tractor *t,
                         const drawbar_soil *sf, const drawbar_soil *sr,
                         drawbar_point a, drawbar_point b, drawbar_point *out)
 {
-    int side = 0;
-    double da = a.deta_T_dF, db = b.deta_T_dF;
-    drawbar_point m = a;
-    for (int it = 0; it < 100; it++) {
-        double F = (a.F_DP * db - b.F_DP * da) / (db - da);
-        if (!(F > a.F_DP && F < b.F_DP))
-            F = 0.5 * (a.F_DP + b.F_DP);
-        int rc = drawbar_solve(ws, t, sf, sr, F, &a, &m);
-        if (rc)
-            return rc;
-        if (m.deta_T_dF > 0.0) {
-            a = m;
-            da = m.deta_T_dF;
-            if (side == 1)
-                db *= 0.5;
-            side = 1;
-        } else {
-            b = m;
-            db = m.deta_T_dF;
-            if (side == -1)
-                da *= 0.5;
-            side = -1;
-        }
-        if (b.F_DP - a.F_DP < 1e-12 * b.F_DP || m.deta_T_dF == 0.0)
-            break;
-    }
-    *out = (a.eta_T > b.eta_T) ? a : b;
-    if (m.eta_T > out->eta_T)
-        *out = m;
+    const dbi_root_opts o = {0.0, 1e-12, 0.0, 100, 0};
+    sweet_ctx c = {ws, t, sf, sr, a, b, a, DRAWBAR_OK};
+    double lo = a.F_DP, hi = b.F_DP, F;
+    dbi_root_illinois(sweet_deriv, &c, &lo, &hi, a.deta_T_dF, b.deta_T_dF, &o,
+                      &F, NULL); /* at the cap: the best point so far */
+    if (c.rc)
+        return c.rc;
+    *out = (c.a.eta_T > c.b.eta_T) ? c.a : c.b;
+    if (c.m.eta_T > out->eta_T)
+        *out = c.m;
     return DRAWBAR_OK;
 }
 

@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "drawbar.h"
+#include "roots.h"
 
 #define PI_ 3.14159265358979323846
 #define RPM (2.0 * PI_ / 60.0)
@@ -275,6 +276,18 @@ double drawbar_engine_droop(const drawbar_engine *e)
     return (e->omega_high_idle - e->omega_rated) / e->omega_rated;
 }
 
+/* P = M omega on interval k of the full-load curve. */
+typedef struct {
+    const drawbar_engine *e;
+    int k;
+} power_ctx;
+
+static double power_at(double w, void *ctx)
+{
+    const power_ctx *c = ctx;
+    return hermite(c->e->omega, c->e->torque, c->e->npoints, c->k, w, NULL) * w;
+}
+
 double drawbar_engine_max_power(const drawbar_engine *e, double *omega_at)
 {
     /* P = M omega is smooth on each interval of the curve: scan each one
@@ -297,19 +310,10 @@ double drawbar_engine_max_power(const drawbar_engine *e, double *omega_at)
     double h = (e->omega[kbest + 1] - e->omega[kbest]) / 32.0;
     double a = fmax(wbest - h, e->omega[kbest]);
     double b = fmin(wbest + h, e->omega[kbest + 1]);
-    const double gr = 0.6180339887498949;
-    double c = b - gr * (b - a), d = a + gr * (b - a);
-#define PW(w) (hermite(e->omega, e->torque, e->npoints, kbest, (w), NULL) * (w))
-    double fc = PW(c), fd = PW(d);
-    for (int it = 0; it < 80 && b - a > 1e-12 * b; it++) {
-        if (fc > fd) {
-            b = d; d = c; fd = fc; c = b - gr * (b - a); fc = PW(c);
-        } else {
-            a = c; c = d; fc = fd; d = a + gr * (b - a); fd = PW(d);
-        }
-    }
-    double wm = 0.5 * (a + b), Pm = PW(wm);
-#undef PW
+    power_ctx pc = {e, kbest};
+    double xb = wbest, fb = best;
+    dbi_golden_max(power_at, &pc, &a, &b, 0.0, 1e-12, 80, &xb, &fb, NULL);
+    double wm = 0.5 * (a + b), Pm = power_at(wm, &pc);
     if (Pm > best) {
         best = Pm;
         wbest = wm;

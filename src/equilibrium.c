@@ -28,6 +28,7 @@
 #include <cminpack.h>
 
 #include "internal.h"
+#include "roots.h"
 
 #define NMAX 4
 
@@ -443,8 +444,7 @@ static void fill_point(sysctx *c, const double *R, const double *J, drawbar_poin
  * a start for Newton, not a result. */
 static double bekker_theta(double r, double b, const drawbar_soil *s, double V)
 {
-    double k = s->k_c / b + s->k_phi, n = s->n;
-    double z0 = pow(3.0 * V / ((3.0 - n) * k * b * sqrt(2.0 * r)), 2.0 / (2.0 * n + 1.0));
+    double z0 = dbi_bekker_sinkage(s, b, 2.0 * r, V);
     double th = (z0 < r) ? acos(1.0 - z0 / r) : 1.0;
     if (!(th >= 0.02))
         th = 0.02;
@@ -654,6 +654,32 @@ int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
 
 /* ---- traction limit --------------------------------------------------------- */
 
+/* The traction-limit search: the solved samples at the bracket ends (a:
+ * dF/dsigma > 0, b: not) and the newest one. */
+typedef struct {
+    sysctx *c;
+    int *iters;
+    slip_sample a, b, m;
+    int failed; /* 1 when a solve failed */
+} limit_ctx;
+
+/* dF/dsigma at the driven slip s, warm-started from the sample at a. */
+static int limit_slope(double s, void *ctx, double *dF)
+{
+    limit_ctx *l = ctx;
+    l->m = l->a;
+    if (slip_solve(l->c, s, &l->m, NULL, NULL, l->iters)) {
+        l->failed = 1;
+        return DRAWBAR_ENOCONV;
+    }
+    *dF = l->m.dF;
+    if (*dF > 0.0)
+        l->a = l->m;
+    else
+        l->b = l->m;
+    return DRAWBAR_OK;
+}
+
 /*
  * Maximum of F_DP(sigma) for sigma up to 1: a scan of 24 slips (denser at low
  * slip, where sand peaks), then the zero of dF/dsigma between the neighbours
@@ -719,29 +745,15 @@ static int limit_search(sysctx *c, slip_sample *best, int *iters)
         *best = sm[ib];
         return DRAWBAR_OK;
     }
-    int side = 0;
-    m = sm[ib];
-    for (int it = 0; it < 100; it++) {
-        double s = (a.s * b.dF - b.s * a.dF) / (b.dF - a.dF);
-        if (!(s > a.s && s < b.s))
-            s = 0.5 * (a.s + b.s);
-        m = a;
-        if (slip_solve(c, s, &m, NULL, NULL, iters))
-            return DRAWBAR_ENOCONV;
-        if (m.dF > 0.0) {
-            a = m;
-            if (side == 1)
-                b.dF *= 0.5;
-            side = 1;
-        } else {
-            b = m;
-            if (side == -1)
-                a.dF *= 0.5;
-            side = -1;
-        }
-        if (b.s - a.s < 1e-13 || fabs(m.dF) * (b.s - a.s) < 1e-15 * t->W)
-            break;
-    }
+    limit_ctx lc = {c, iters, a, b, sm[ib], 0};
+    const dbi_root_opts o = {1e-13, 0.0, 1e-15 * t->W, 100, 0};
+    double lo = a.s, hi = b.s, root;
+    dbi_root_illinois(limit_slope, &lc, &lo, &hi, a.dF, b.dF, &o, &root, NULL);
+    if (lc.failed)
+        return DRAWBAR_ENOCONV;
+    a = lc.a;
+    b = lc.b;
+    m = lc.m;
     *best = (a.F > b.F) ? a : b;
     if (m.F > best->F)
         *best = m;

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "drawbar.h"
+#include "roots.h"
 
 #define MSG(...)                                                           \
     do {                                                                   \
@@ -309,6 +310,39 @@ static int v_engine(loop_ctx *c, double F, double *v, int *limit,
     return DRAWBAR_OK;
 }
 
+/* The implement's speed: the root of r(v) = v_engine(D(v)) - v, and what
+ * the answer needs of the bracket's ends: the residuals ta (at the
+ * feasible end, r > 0) and tb, the limit at the other end and the last
+ * limit met there. */
+typedef struct {
+    loop_ctx *c;
+    const drawbar_implement *imp;
+    double ta, tb;
+    int lim_b, last_lim;
+    int rc; /* the status of a failed evaluation */
+} speed_ctx;
+
+static int speed_residual(double v, void *ctx, double *r)
+{
+    speed_ctx *s = ctx;
+    double ve;
+    int lim;
+    int rc = v_engine(s->c, drawbar_implement_draft(s->imp, v), &ve, &lim,
+                      NULL);
+    if (rc != DRAWBAR_OK)
+        return s->rc = rc;
+    *r = ve - v;
+    if (*r > 0.0) {
+        s->ta = *r;
+    } else {
+        s->tb = *r;
+        s->lim_b = lim;
+        if (lim != DRAWBAR_LIMIT_NONE)
+            s->last_lim = lim;
+    }
+    return DRAWBAR_OK;
+}
+
 int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
                         const drawbar_soil *soil_front,
                         const drawbar_soil *soil_rear, const drawbar_engine *e,
@@ -381,50 +415,21 @@ int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
     if (rc != DRAWBAR_OK)
         return rc;
     rb = v - b;
-    /* ta, tb: the true residuals at a and b (ra, rb are scaled by the
-     * Illinois rule) */
-    double ta = ra, tb = rb;
-    int side = 0, last_lim = lim, lim_b = lim;
-    for (int it = 0; it < 300 && tb < 0.0; it++) {
-        if (b - a <= 1e-13 * b)
-            break;
-        double m = (ra * b - rb * a) / (ra - rb);
-        if (!(m > a && m < b))
-            m = 0.5 * (a + b);
-        /* a jump (stall) makes the secant useless: bisect now and then so
-         * that the bracket always shrinks */
-        if (it % 8 == 7)
-            m = 0.5 * (a + b);
-        rc = v_engine(&c, drawbar_implement_draft(imp, m), &v, &lim, NULL);
-        if (rc != DRAWBAR_OK)
-            return rc;
-        double rm = v - m;
-        if (rm == 0.0 && lim == DRAWBAR_LIMIT_NONE) {
-            b = m;
-            tb = 0.0;
-            lim_b = lim;
-            break;
-        }
-        if (rm > 0.0) {
-            a = m;
-            ta = ra = rm;
-            if (side == 1)
-                rb *= 0.5;
-            side = 1;
-        } else {
-            b = m;
-            tb = rb = rm;
-            lim_b = lim;
-            if (lim != DRAWBAR_LIMIT_NONE)
-                last_lim = lim;
-            if (side == -1)
-                ra *= 0.5;
-            side = -1;
-        }
+    speed_ctx sc = {&c, imp, ra, rb, lim, lim, DRAWBAR_OK};
+    if (rb < 0.0) {
+        /* a jump (stall) makes the secant useless: every 8th step bisects
+         * so that the bracket always shrinks */
+        const dbi_root_opts o = {0.0, 1e-13, 0.0, 300, 8};
+        double root;
+        dbi_root_illinois(speed_residual, &sc, &a, &b, ra, rb, &o, &root, NULL);
+        if (sc.rc != DRAWBAR_OK)
+            return sc.rc;
     }
     /* The root: b when its residual vanished on a feasible point, else a
      * (r(a) > 0: the feasible side); verified below. */
-    double vs = (lim_b == DRAWBAR_LIMIT_NONE && fabs(tb) <= fabs(ta)) ? b : a;
+    double vs = (sc.lim_b == DRAWBAR_LIMIT_NONE && fabs(sc.tb) <= fabs(sc.ta))
+                    ? b
+                    : a;
     rc = v_engine(&c, drawbar_implement_draft(imp, vs), &v, &lim, out);
     out->gear = gear;
     out->tau = c.tau;
@@ -435,7 +440,7 @@ int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
     if (lim != DRAWBAR_LIMIT_NONE || !(fabs(v - vs) <= 1e-9 * fmax(vs, 1e-9))) {
         /* The bracket closed on a jump of v_engine: no operating point.
          * Report the point just above the jump. */
-        int why = lim != DRAWBAR_LIMIT_NONE ? lim : last_lim;
+        int why = lim != DRAWBAR_LIMIT_NONE ? lim : sc.last_lim;
         if (why == DRAWBAR_LIMIT_NONE)
             why = DRAWBAR_LIMIT_STALL;
         rc = v_engine(&c, drawbar_implement_draft(imp, b), &v, &lim, out);

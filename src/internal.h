@@ -61,6 +61,16 @@ void dbi_wheel_evaluate(struct drawbar_solver *ws, double r, double b,
                     const drawbar_soil *soil, double s, double theta_1,
                     int want_deriv, wheel_eval *out);
 
+/* Bekker's modulus k = k_c / b + k_phi of the pressure-sinkage relation
+ * p = k z^n for a contact width b (m), N m^-(n+2). */
+double dbi_bekker_modulus(const drawbar_soil *soil, double b);
+
+/* Sinkage z (m) of a rigid wheel of diameter D (m) and width b (m) under the
+ * load V (N), Bekker's closed form (1.48):
+ *     z = (3 V / ((3 - n) k b sqrt(D)))^(2 / (2 n + 1)),  k as above. */
+double dbi_bekker_sinkage(const drawbar_soil *soil, double b, double D,
+                          double V);
+
 /* Largest entry angle the model accepts (rad). */
 #define WHEEL_THETA_MAX 1.4
 

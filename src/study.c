@@ -24,6 +24,7 @@
 #endif
 
 #include "internal.h"
+#include "roots.h"
 
 /* ---- spec --------------------------------------------------------------- */
 
@@ -449,15 +450,7 @@ int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res)
         res->grad = malloc(n * 3 * (size_t)np * sizeof *res->grad);
         res->grad_status = calloc(n, sizeof *res->grad_status);
     }
-    int nt = spec->threads;
-#ifdef _OPENMP
-    if (nt <= 0)
-        nt = omp_get_max_threads();
-#else
-    nt = 1;
-#endif
-    if (nt < 1)
-        nt = 1;
+    int nt = drawbar_thread_count(spec->threads, n);
     /* one workspace pointer per thread */
     drawbar_solver **ws = calloc((size_t)nt, sizeof(drawbar_solver *)); /* NOLINT(bugprone-sizeof-expression) */
     unsigned long long *solves = calloc((size_t)nt, sizeof *solves);
@@ -811,6 +804,8 @@ typedef struct {
     const char *name;
     drawbar_point last; /* last solved point, the next guess */
     int have_last;
+    double f_best;        /* the best eta_T so far and its point, kept by  */
+    drawbar_point p_best; /* the same rule as dbi_golden_max's best        */
 } opt1d;
 
 /* eta_T at parameter value x; -inf without an equilibrium. */
@@ -834,6 +829,19 @@ static double opt_eval(opt1d *o, double x, drawbar_point *p)
     o->last = *p;
     o->have_last = 1;
     return p->eta_T;
+}
+
+/* opt_eval for dbi_golden_max, keeping the best point. */
+static double opt_golden(double x, void *ctx)
+{
+    opt1d *o = ctx;
+    drawbar_point p;
+    double f = opt_eval(o, x, &p);
+    if (f > o->f_best) {
+        o->f_best = f;
+        o->p_best = p;
+    }
+    return f;
 }
 
 int drawbar_maximise_eta(drawbar_solver *ws, const drawbar_tractor *t,
@@ -874,37 +882,14 @@ int drawbar_maximise_eta(drawbar_solver *ws, const drawbar_tractor *t,
     /* Golden-section search on the bracket around the best sample. */
     double a = xs[ib > 0 ? ib - 1 : 0], b = xs[ib < NSCAN - 1 ? ib + 1 : NSCAN - 1];
     double xb = xs[ib], fb = fs[ib];
-    const double gr = 0.5 * (sqrt(5.0) - 1.0);
     o.last = pbest;
     o.have_last = 1;
-    double c = b - gr * (b - a), d = a + gr * (b - a);
-    drawbar_point pc, pd;
-    double fc = opt_eval(&o, c, &pc);
-    double fd = opt_eval(&o, d, &pd);
-    for (int it = 0; it < 200 && b - a > 1e-9 * fmax(1.0, fabs(xb)); it++) {
-        if (fc >= fd) {
-            if (fc > fb) { fb = fc; xb = c; pbest = pc; }
-            b = d;
-            d = c;
-            fd = fc;
-            pd = pc;
-            c = b - gr * (b - a);
-            fc = opt_eval(&o, c, &pc);
-        } else {
-            if (fd > fb) { fb = fd; xb = d; pbest = pd; }
-            a = c;
-            c = d;
-            fc = fd;
-            pc = pd;
-            d = a + gr * (b - a);
-            fd = opt_eval(&o, d, &pd);
-        }
-    }
-    if (fc > fb) { fb = fc; xb = c; pbest = pc; }
-    if (fd > fb) { xb = d; pbest = pd; }
+    o.f_best = fb;
+    o.p_best = pbest;
+    dbi_golden_max(opt_golden, &o, &a, &b, 1e-9, 1e-9, 200, &xb, &fb, NULL);
     *x_opt = xb;
     if (best)
-        *best = pbest;
+        *best = o.p_best;
     return DRAWBAR_OK;
 }
 
@@ -924,15 +909,7 @@ int drawbar_maximise_eta_grid(const drawbar_tractor *t, const drawbar_soil *sf,
      * the workspaces below */
     if (opts && drawbar_options_check(opts, NULL, 0) != DRAWBAR_OK)
         return DRAWBAR_EINVAL;
-    int nt = threads;
-#ifdef _OPENMP
-    if (nt <= 0)
-        nt = omp_get_max_threads();
-#else
-    nt = 1;
-#endif
-    if (nt < 1)
-        nt = 1;
+    int nt = drawbar_thread_count(threads, n1 * n2);
     /* one workspace pointer per thread */
     drawbar_solver **ws = calloc((size_t)nt, sizeof(drawbar_solver *)); /* NOLINT(bugprone-sizeof-expression) */
     int ok = ws != NULL;

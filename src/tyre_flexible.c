@@ -87,11 +87,9 @@ int dbi_tyre_flexible_setup(wheel_spec *w, const drawbar_tractor *t,
     memset(&fi, 0, sizeof fi);
     fi.V0 = dbi_tyre_static_load(t, axle);
     fi.r_e = r;
-    double k = soil->k_c / b + soil->k_phi, n = soil->n;
+    double k = dbi_bekker_modulus(soil, b), n = soil->n;
     if (k > 0.0 && fi.V0 > 0.0) {
-        double D = 2.0 * r;
-        double z0 = pow(3.0 * fi.V0 / ((3.0 - n) * k * b * sqrt(D)),
-                        2.0 / (2.0 * n + 1.0));                 /* (1.48) */
+        double z0 = dbi_bekker_sinkage(soil, b, 2.0 * r, fi.V0); /* (1.48) */
         fi.p_gcr = k * pow(z0, n);                             /* (1.50) */
     }
     if (p_i > 0.0) {
@@ -130,7 +128,7 @@ int drawbar_flexible_tyre_info(const drawbar_tractor *t, const drawbar_soil *soi
     if (drawbar_tractor_check(t, NULL, 0) || drawbar_soil_check(soil, NULL, 0))
         return DRAWBAR_EINVAL;
     double b = axle == 0 ? t->b_f : t->b_r;
-    if (!(soil->k_c / b + soil->k_phi > 0.0))
+    if (!(dbi_bekker_modulus(soil, b) > 0.0))
         return DRAWBAR_EINVAL;
     wheel_spec w;
     memset(&w, 0, sizeof w);

@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "roots.h"
 
 /* Constants of one evaluation. */
 typedef struct {
@@ -206,37 +207,39 @@ static void arc_shared(struct drawbar_solver *ws, const wctx *c, sums *S)
     ws->evals += 2ull * (unsigned long long)nq;
 }
 
+double dbi_bekker_modulus(const drawbar_soil *soil, double b)
+{
+    return soil->k_c / b + soil->k_phi;
+}
+
+double dbi_bekker_sinkage(const drawbar_soil *soil, double b, double D,
+                          double V)
+{
+    double k = dbi_bekker_modulus(soil, b), n = soil->n;
+    return pow(3.0 * V / ((3.0 - n) * k * b * sqrt(D)), 2.0 / (2.0 * n + 1.0));
+}
+
 /* f(gamma) = j / r: the shear displacement (2.16) in gamma. */
 static double jfun(const wctx *c, double g)
 {
     return c->th1 * (1.0 - g) - (1.0 - c->s) * (c->sin1 - sin(c->th1 * g));
 }
 
-/* Root of jfun on [lo, hi] given a sign change: Illinois false position. */
+static int jfun_cb(double g, void *ctx, double *fg)
+{
+    *fg = jfun(ctx, g);
+    return 0;
+}
+
+/* Root of jfun on [lo, hi] given a sign change: Illinois false position to
+ * a bracket of 1e-15. */
 static double jroot(const wctx *c, double lo, double hi)
 {
-    double flo = jfun(c, lo), fhi = jfun(c, hi);
-    int side = 0;
-    for (int it = 0; it < 100 && hi - lo > 1e-15; it++) {
-        double x = (lo * fhi - hi * flo) / (fhi - flo);
-        double fx = jfun(c, x);
-        if ((fx > 0) == (fhi > 0)) {
-            hi = x;
-            fhi = fx;
-            if (side == -1)
-                flo *= 0.5;
-            side = -1;
-        } else {
-            lo = x;
-            flo = fx;
-            if (side == 1)
-                fhi *= 0.5;
-            side = 1;
-        }
-        if (fx == 0.0)
-            return x;
-    }
-    return 0.5 * (lo + hi);
+    const dbi_root_opts o = {1e-15, 0.0, 0.0, 100, 0};
+    double root = 0.5 * (lo + hi);
+    dbi_root_illinois(jfun_cb, (void *)c, &lo, &hi, jfun(c, lo), jfun(c, hi),
+                      &o, &root, NULL);
+    return root;
 }
 
 /*
@@ -280,7 +283,7 @@ void dbi_wheel_evaluate(struct drawbar_solver *ws, double r, double b,
     c.sin1 = sin(theta_1);
     c.cos1 = cos(theta_1);
     c.n = soil->n;
-    c.K = (soil->k_c / b + soil->k_phi) * pow(r, soil->n);
+    c.K = dbi_bekker_modulus(soil, b) * pow(r, soil->n);
     c.c = soil->c;
     c.tanphi = tan(soil->phi);
     c.j0 = soil->j_0;
@@ -486,7 +489,7 @@ static int wheel_args_ok(double r, double b, const drawbar_soil *soil, double s)
         return 0;
     if (drawbar_soil_check(soil, NULL, 0) != DRAWBAR_OK)
         return 0;
-    if (!(soil->k_c / b + soil->k_phi > 0.0))
+    if (!(dbi_bekker_modulus(soil, b) > 0.0))
         return 0;
     return 1;
 }
@@ -537,8 +540,7 @@ int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
     if (e.V < V)
         return DRAWBAR_ERANGE;
     /* Bekker's closed form for the sinkage (1.48) as the start */
-    double k = soil->k_c / b + soil->k_phi, n = soil->n;
-    double z0 = pow(3.0 * V / ((3.0 - n) * k * b * sqrt(2.0 * r)), 2.0 / (2.0 * n + 1.0));
+    double z0 = dbi_bekker_sinkage(soil, b, 2.0 * r, V);
     double th = (z0 < r) ? acos(1.0 - z0 / r) : 1.0;
     if (!(th > 1e-6 && th < hi))
         th = 0.5 * hi;
