@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "drawbar.h"
+#include "params.h"
 
 /* The parameter table.  Ranges are physical, deliberately wide enough to
  * hold every published soil: k_c may be negative (some sands are fitted
@@ -81,36 +82,17 @@ static const size_t soil_offsets[N_SOIL_PARAMS] = {
     offsetof(drawbar_soil, schreiber_rho_slope),
 };
 
+static const dbi_param_table soil_table = {soil_params, N_SOIL_PARAMS,
+                                           soil_offsets, N_SOIL_PARAMS};
+
 static double soil_value(const drawbar_soil *s, size_t i)
 {
-    double v;
-    memcpy(&v, (const char *)s + soil_offsets[i], sizeof v);
-    return v;
+    return dbi_param_get_at(&soil_table, s, i);
 }
 
-static int soil_index(const char *name, size_t *index)
-{
-    if (!name)
-        return 0;
-    for (size_t i = 0; i < N_SOIL_PARAMS; i++) {
-        if (strcmp(soil_params[i].name, name) == 0) {
-            *index = i;
-            return 1;
-        }
-    }
-    return 0;
-}
-
-/* 1 when value is finite and inside the range of p. */
 static int in_range(const drawbar_param *p, double value)
 {
-    if (!isfinite(value))
-        return 0;
-    if (p->min_open ? !(value > p->min) : !(value >= p->min))
-        return 0;
-    if (p->max_open ? !(value < p->max) : !(value <= p->max))
-        return 0;
-    return 1;
+    return dbi_param_in_range(p, value);
 }
 
 /* "field: <value> is out of range: allowed (0, 2.5] <unit>" into msg. */
@@ -132,22 +114,12 @@ static void range_message(const drawbar_param *p, double value, char *msg,
 
 int drawbar_soil_set(drawbar_soil *soil, const char *name, double value)
 {
-    size_t i;
-    if (!soil || !soil_index(name, &i))
-        return DRAWBAR_EUNKNOWN;
-    if (!in_range(&soil_params[i], value))
-        return DRAWBAR_EINVAL;
-    memcpy((char *)soil + soil_offsets[i], &value, sizeof value);
-    return DRAWBAR_OK;
+    return dbi_param_set(&soil_table, soil, name, value);
 }
 
 int drawbar_soil_get(const drawbar_soil *soil, const char *name, double *value)
 {
-    size_t i;
-    if (!soil || !value || !soil_index(name, &i))
-        return DRAWBAR_EUNKNOWN;
-    *value = soil_value(soil, i);
-    return DRAWBAR_OK;
+    return dbi_param_get(&soil_table, soil, name, value);
 }
 
 int drawbar_soil_check(const drawbar_soil *soil, char *msg, size_t msglen)

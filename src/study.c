@@ -24,6 +24,7 @@
 #endif
 
 #include "internal.h"
+#include "params.h"
 #include "roots.h"
 
 /* ---- spec --------------------------------------------------------------- */
@@ -61,21 +62,7 @@ static const drawbar_param *find_param(const char *name)
 {
     size_t n = 0;
     const drawbar_param *p = drawbar_tractor_params(&n);
-    for (size_t i = 0; i < n; i++)
-        if (strcmp(p[i].name, name) == 0)
-            return &p[i];
-    return NULL;
-}
-
-static int value_in_range(const drawbar_param *p, double v)
-{
-    if (!isfinite(v))
-        return 0;
-    if (p->min_open ? !(v > p->min) : !(v >= p->min))
-        return 0;
-    if (p->max_open ? !(v < p->max) : !(v <= p->max))
-        return 0;
-    return 1;
+    return dbi_param_find(p, n, name);
 }
 
 static void set_msg(char *msg, size_t len, const char *text, const char *a)
@@ -183,7 +170,7 @@ int drawbar_study_check(const drawbar_study_spec *spec, char *msg, size_t msglen
             set_msg(msg, msglen, "%s: the range must have max > min", name);
             return DRAWBAR_EINVAL;
         }
-        if (!value_in_range(p, sp->min) || !value_in_range(p, sp->max)) {
+        if (!dbi_param_in_range(p, sp->min) || !dbi_param_in_range(p, sp->max)) {
             if (msg && msglen)
                 snprintf(msg, msglen, "%s: range %.6g .. %.6g %s is outside "
                          "the parameter's range %s%.6g .. %.6g%s", name,

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "drawbar.h"
+#include "params.h"
 
 /* Number of primary parameters: the fields of drawbar_tractor, in order. */
 #define N_PRIMARY 21
@@ -123,50 +124,29 @@ const drawbar_param *drawbar_tractor_params(size_t *count)
     return tractor_params;
 }
 
-static int tractor_index(const char *name, size_t *index)
-{
-    if (!name)
-        return 0;
-    for (size_t i = 0; i < N_TRACTOR_PARAMS; i++) {
-        if (strcmp(tractor_params[i].name, name) == 0) {
-            *index = i;
-            return 1;
-        }
-    }
-    return 0;
-}
+static const dbi_param_table tractor_table = {
+    tractor_params, N_TRACTOR_PARAMS, tractor_offsets, N_PRIMARY};
 
 static int in_range(const drawbar_param *p, double value)
 {
-    if (!isfinite(value))
-        return 0;
-    if (p->min_open ? !(value > p->min) : !(value >= p->min))
-        return 0;
-    if (p->max_open ? !(value < p->max) : !(value <= p->max))
-        return 0;
-    return 1;
+    return dbi_param_in_range(p, value);
 }
 
 static double primary(const drawbar_tractor *t, size_t i)
 {
-    double v;
-    memcpy(&v, (const char *)t + tractor_offsets[i], sizeof v);
-    return v;
+    return dbi_param_get_at(&tractor_table, t, i);
 }
 
 /* Store primary i if value is in its range. */
 static int set_primary(drawbar_tractor *t, size_t i, double value)
 {
-    if (!in_range(&tractor_params[i], value))
-        return DRAWBAR_EINVAL;
-    memcpy((char *)t + tractor_offsets[i], &value, sizeof value);
-    return DRAWBAR_OK;
+    return dbi_param_set_at(&tractor_table, t, i, value);
 }
 
 int drawbar_tractor_set(drawbar_tractor *t, const char *name, double value)
 {
     size_t i;
-    if (!t || !tractor_index(name, &i))
+    if (!t || !dbi_param_lookup(&tractor_table, name, &i))
         return DRAWBAR_EUNKNOWN;
     if (!in_range(&tractor_params[i], value))
         return DRAWBAR_EINVAL;
@@ -204,7 +184,7 @@ int drawbar_tractor_set(drawbar_tractor *t, const char *name, double value)
 int drawbar_tractor_get(const drawbar_tractor *t, const char *name, double *value)
 {
     size_t i;
-    if (!t || !value || !tractor_index(name, &i))
+    if (!t || !value || !dbi_param_lookup(&tractor_table, name, &i))
         return DRAWBAR_EUNKNOWN;
     if (i < N_PRIMARY) {
         *value = primary(t, i);

@@ -1,0 +1,76 @@
+/*
+ * params.c -- the parameter-descriptor engine (see params.h): one lookup by
+ * name, one range test and one get / set through a table, for every
+ * parameter table of the library.  Pure functions of their arguments.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "params.h"
+
+const drawbar_param *dbi_param_find(const drawbar_param *params, size_t n,
+                                    const char *name)
+{
+    if (!params || !name)
+        return NULL;
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(params[i].name, name) == 0)
+            return &params[i];
+    return NULL;
+}
+
+int dbi_param_lookup(const dbi_param_table *t, const char *name,
+                     size_t *index)
+{
+    const drawbar_param *p = dbi_param_find(t->params, t->count, name);
+    if (!p)
+        return 0;
+    *index = (size_t)(p - t->params);
+    return 1;
+}
+
+int dbi_param_in_range(const drawbar_param *p, double value)
+{
+    if (!isfinite(value))
+        return 0;
+    if (p->min_open ? !(value > p->min) : !(value >= p->min))
+        return 0;
+    if (p->max_open ? !(value < p->max) : !(value <= p->max))
+        return 0;
+    return 1;
+}
+
+double dbi_param_get_at(const dbi_param_table *t, const void *obj, size_t i)
+{
+    double v;
+    memcpy(&v, (const char *)obj + t->offsets[i], sizeof v);
+    return v;
+}
+
+int dbi_param_set_at(const dbi_param_table *t, void *obj, size_t i,
+                     double value)
+{
+    if (!dbi_param_in_range(&t->params[i], value))
+        return DRAWBAR_EINVAL;
+    memcpy((char *)obj + t->offsets[i], &value, sizeof value);
+    return DRAWBAR_OK;
+}
+
+int dbi_param_set(const dbi_param_table *t, void *obj, const char *name,
+                  double value)
+{
+    size_t i;
+    if (!obj || !dbi_param_lookup(t, name, &i) || i >= t->nprimary)
+        return DRAWBAR_EUNKNOWN;
+    return dbi_param_set_at(t, obj, i, value);
+}
+
+int dbi_param_get(const dbi_param_table *t, const void *obj, const char *name,
+                  double *value)
+{
+    size_t i;
+    if (!obj || !value || !dbi_param_lookup(t, name, &i) || i >= t->nprimary)
+        return DRAWBAR_EUNKNOWN;
+    *value = dbi_param_get_at(t, obj, i);
+    return DRAWBAR_OK;
+}

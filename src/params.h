@@ -1,0 +1,52 @@
+/*
+ * params.h -- the parameter-descriptor engine (private): lookup of a
+ * drawbar_param by name in a table (aliases and derived names are entries
+ * of the table like the rest), the range test, and get / set of the
+ * primary parameters, stored as double fields at given offsets of a struct.
+ * The soil and the tractor tables use it (src/soil.c, src/tractor.c).
+ */
+#ifndef DRAWBAR_PARAMS_H
+#define DRAWBAR_PARAMS_H
+
+#include <stddef.h>
+
+#include "drawbar.h"
+
+/* A table: count descriptors, the first nprimary of them stored in the
+ * struct at offsets[i] (a double each); the rest (aliases, derived values)
+ * are converted by the table's owner. */
+typedef struct {
+    const drawbar_param *params;
+    size_t count;
+    const size_t *offsets;
+    size_t nprimary;
+} dbi_param_table;
+
+/* The descriptor named name in params[0..n-1], or NULL (also for NULL). */
+const drawbar_param *dbi_param_find(const drawbar_param *params, size_t n,
+                                    const char *name);
+
+/* Index of name in the table into *index; 1 when found, 0 when not. */
+int dbi_param_lookup(const dbi_param_table *t, const char *name,
+                     size_t *index);
+
+/* 1 when value is finite and inside the range of p (open or closed ends). */
+int dbi_param_in_range(const drawbar_param *p, double value);
+
+/* Primary i of the struct obj. */
+double dbi_param_get_at(const dbi_param_table *t, const void *obj, size_t i);
+
+/* Store value as primary i of obj: DRAWBAR_EINVAL (obj unchanged) when out
+ * of the range of descriptor i, else DRAWBAR_OK. */
+int dbi_param_set_at(const dbi_param_table *t, void *obj, size_t i,
+                     double value);
+
+/* Set / get a primary by name: DRAWBAR_EUNKNOWN for a NULL obj (or value)
+ * or a name that is not a primary of the table, DRAWBAR_EINVAL for a value
+ * out of range (obj unchanged). */
+int dbi_param_set(const dbi_param_table *t, void *obj, const char *name,
+                  double value);
+int dbi_param_get(const dbi_param_table *t, const void *obj, const char *name,
+                  double *value);
+
+#endif
