@@ -33,6 +33,7 @@
 #include <omp.h>
 
 #include "drawbar.h"
+#include "params.h"
 
 #define NP DRAWBAR_CALIB_NPARAMS
 #define NCH DRAWBAR_NCHANNELS
@@ -60,10 +61,7 @@ const char *drawbar_calib_param_name(int k)
 
 int drawbar_calib_param_index(const char *name)
 {
-    for (int k = 0; name && k < NP; k++)
-        if (strcmp(name, param_names[k]) == 0)
-            return k;
-    return -1;
+    return dbi_name_index(param_names, NP, name);
 }
 
 const char *drawbar_channel_name(int ch)
@@ -73,10 +71,7 @@ const char *drawbar_channel_name(int ch)
 
 int drawbar_channel_index(const char *name)
 {
-    for (int k = 0; name && k < NCH; k++)
-        if (strcmp(name, channel_names[k]) == 0)
-            return k;
-    return -1;
+    return dbi_name_index(channel_names, NCH, name);
 }
 
 void drawbar_calib_default(drawbar_calib_spec *spec)

@@ -19,6 +19,14 @@ const drawbar_param *dbi_param_find(const drawbar_param *params, size_t n,
     return NULL;
 }
 
+int dbi_name_index(const char *const *names, int n, const char *name)
+{
+    for (int i = 0; name && i < n; i++)
+        if (strcmp(name, names[i]) == 0)
+            return i;
+    return -1;
+}
+
 int dbi_param_lookup(const dbi_param_table *t, const char *name,
                      size_t *index)
 {

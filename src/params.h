@@ -26,6 +26,10 @@ typedef struct {
 const drawbar_param *dbi_param_find(const drawbar_param *params, size_t n,
                                     const char *name);
 
+/* Index of name in names[0..n-1] (a table of names such as the wheel
+ * models or the calibration channels), -1 when absent or NULL. */
+int dbi_name_index(const char *const *names, int n, const char *name);
+
 /* Index of name in the table into *index; 1 when found, 0 when not. */
 int dbi_param_lookup(const dbi_param_table *t, const char *name,
                      size_t *index);

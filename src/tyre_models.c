@@ -43,6 +43,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "params.h"
 
 static const char *const model_names[DRAWBAR_WHEEL_NMODELS] = {
     "wong-reece", "brixius", "wismer-luth", "zoz", "schreiber"};
@@ -56,12 +57,7 @@ const char *drawbar_wheel_model_name(int model)
 
 int drawbar_wheel_model_index(const char *name)
 {
-    if (!name)
-        return -1;
-    for (int i = 0; i < DRAWBAR_WHEEL_NMODELS; i++)
-        if (strcmp(name, model_names[i]) == 0)
-            return i;
-    return -1;
+    return dbi_name_index(model_names, DRAWBAR_WHEEL_NMODELS, name);
 }
 
 double dbi_tyre_static_load(const drawbar_tractor *t, int axle)
