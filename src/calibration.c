@@ -33,6 +33,7 @@
 #include <omp.h>
 
 #include "drawbar.h"
+#include "params.h"
 
 #define NP DRAWBAR_CALIB_NPARAMS
 #define NCH DRAWBAR_NCHANNELS
@@ -60,10 +61,7 @@ const char *drawbar_calib_param_name(int k)
 
 int drawbar_calib_param_index(const char *name)
 {
-    for (int k = 0; name && k < NP; k++)
-        if (strcmp(name, param_names[k]) == 0)
-            return k;
-    return -1;
+    return dbi_name_index(param_names, NP, name);
 }
 
 const char *drawbar_channel_name(int ch)
@@ -73,10 +71,7 @@ const char *drawbar_channel_name(int ch)
 
 int drawbar_channel_index(const char *name)
 {
-    for (int k = 0; name && k < NCH; k++)
-        if (strcmp(name, channel_names[k]) == 0)
-            return k;
-    return -1;
+    return dbi_name_index(channel_names, NCH, name);
 }
 
 void drawbar_calib_default(drawbar_calib_spec *spec)
@@ -1215,8 +1210,7 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
         drawbar_calib_result_free(res);
         return DRAWBAR_ENOMEM;
     }
-    int nt = spec->threads > 0 ? spec->threads : omp_get_max_threads();
-    nt = nt > ns ? ns : nt; /* NOLINT(clang-analyzer-deadcode.DeadStores): read by num_threads() */
+    int nt = drawbar_thread_count(spec->threads, (size_t)ns); /* NOLINT(clang-analyzer-deadcode.DeadStores): read by num_threads() */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
     for (int k = 0; k < ns; k++)
         run_start(spec, scale, k, &sr[k]);
