@@ -32,39 +32,137 @@ find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(CSV_LIB NAMES csv REQUIRED)   # libcsv-dev ships no .pc file
 find_library(M_LIB m)
 
+include(GNUInstallDirs)
+include(CheckCCompilerFlag)
+include(CMakePackageConfigHelpers)
+
 # ---- the library: physics and numerics, never prints -------------------
+# libdrawbar is built twice from one compile of src/*.c (an OBJECT library):
+#   drawbar_shared  libdrawbar.so.0.1.0, SONAME libdrawbar.so.0; exports only
+#                   the DRAWBAR_API functions (everything else is hidden)
+#   drawbar_static  libdrawbar.a, for the tests (they call the dbi_*
+#                   internals and wrap malloc) and for static linking
+# ABI rule: DRAWBAR_SOVERSION is the SONAME's number.  Raise it whenever an
+# exported function is removed or changes its signature, or a public struct
+# changes its layout; while the version is 0.x it stays 0 (no ABI promise
+# before 1.0) -- from 1.0 on it is the project's major version.
+set(DRAWBAR_SOVERSION 0)
+
+# The library's link dependencies: THE one place to list them (both
+# libraries below link them).  A new one also goes into drawbar.pc.in
+# (Requires.private / Libs.private) and cmake/drawbarConfig.cmake.in (which
+# re-creates the imported targets for users of drawbar::drawbar_static).
+set(DRAWBAR_LIB_DEPS PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C m)
+
 # one source of the version: project() above -> drawbar_version.h
 configure_file(${PROJECT_SOURCE_DIR}/include/drawbar_version.h.in
                ${PROJECT_BINARY_DIR}/include/drawbar_version.h @ONLY)
+set(DRAWBAR_PUBLIC_INCLUDE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 file(GLOB DRAWBAR_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
-add_library(drawbar STATIC ${DRAWBAR_SRC})
-target_include_directories(drawbar PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
-                                   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(drawbar PUBLIC PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C ${M_LIB})
-
-# ---- the command-line tool: parses, validates, prints, plots ------------
-file(GLOB DRAWBAR_CLI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
-list(FILTER DRAWBAR_CLI_SRC EXCLUDE REGEX ".*/main\\.c$")
-add_library(drawbar_cli STATIC ${DRAWBAR_CLI_SRC})
-target_include_directories(drawbar_cli PUBLIC ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(drawbar_cli PUBLIC drawbar PkgConfig::INIH PkgConfig::PLPLOT ${CSV_LIB})
-if(EXISTS ${PROJECT_SOURCE_DIR}/cli/main.c)
-  add_executable(drawbar_exe cli/main.c)
-  set_target_properties(drawbar_exe PROPERTIES OUTPUT_NAME drawbar)
-  target_link_libraries(drawbar_exe PRIVATE drawbar_cli)
+add_library(drawbar_objects OBJECT ${DRAWBAR_SRC})
+set_target_properties(drawbar_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+target_include_directories(drawbar_objects PUBLIC ${DRAWBAR_PUBLIC_INCLUDE}
+                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(drawbar_objects PRIVATE ${DRAWBAR_LIB_DEPS})
+# calls between exported functions inside libdrawbar.so go direct (nobody
+# may interpose drawbar_* symbols), as in the static library
+check_c_compiler_flag(-fno-semantic-interposition DRAWBAR_HAVE_NO_INTERPOSITION)
+if(DRAWBAR_HAVE_NO_INTERPOSITION)
+  target_compile_options(drawbar_objects PRIVATE -fno-semantic-interposition)
 endif()
 
-# ---- benchmark (not a test) ----------------------------------------------
+add_library(drawbar_shared SHARED $<TARGET_OBJECTS:drawbar_objects>)
+add_library(drawbar_static STATIC $<TARGET_OBJECTS:drawbar_objects>)
+set_target_properties(drawbar_shared PROPERTIES OUTPUT_NAME drawbar EXPORT_NAME drawbar
+  VERSION ${PROJECT_VERSION} SOVERSION ${DRAWBAR_SOVERSION})
+set_target_properties(drawbar_static PROPERTIES OUTPUT_NAME drawbar EXPORT_NAME drawbar_static)
+foreach(lib drawbar_shared drawbar_static)
+  target_include_directories(${lib} PUBLIC ${DRAWBAR_PUBLIC_INCLUDE})
+  target_link_libraries(${lib} PRIVATE ${DRAWBAR_LIB_DEPS})
+endforeach()
+# what the headers alone need (include directories), for code that links
+# one of the two libraries itself
+add_library(drawbar_headers INTERFACE)
+target_include_directories(drawbar_headers INTERFACE ${DRAWBAR_PUBLIC_INCLUDE})
+
+# ---- the command-line tool: parses, validates, prints, plots ------------
+# The CLI uses only the exported API, so the drawbar executable links the
+# shared library (OFF: the static one, e.g. while CLI code calls a dbi_*
+# internal, which libdrawbar.so does not export).
+option(DRAWBAR_CLI_SHARED "Link the drawbar executable to libdrawbar.so" ON)
+if(DRAWBAR_CLI_SHARED)
+  set(DRAWBAR_CLI_LIB drawbar_shared)
+else()
+  set(DRAWBAR_CLI_LIB drawbar_static)
+endif()
+file(GLOB DRAWBAR_CLI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
+list(FILTER DRAWBAR_CLI_SRC EXCLUDE REGEX ".*/main\\.c$")
+# drawbar_cli links no libdrawbar: each executable below picks one
+add_library(drawbar_cli STATIC ${DRAWBAR_CLI_SRC})
+target_include_directories(drawbar_cli PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(drawbar_cli PUBLIC drawbar_headers PkgConfig::INIH PkgConfig::PLPLOT
+                                         ${CSV_LIB} OpenMP::OpenMP_C ${M_LIB})
+if(EXISTS ${PROJECT_SOURCE_DIR}/cli/main.c)
+  add_executable(drawbar_exe cli/main.c)
+  # the build tree's binary finds build/libdrawbar.so by its build RPATH,
+  # the installed one libdrawbar.so in ../lib (relative to bin/)
+  file(RELATIVE_PATH DRAWBAR_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_target_properties(drawbar_exe PROPERTIES OUTPUT_NAME drawbar
+    INSTALL_RPATH "$ORIGIN/${DRAWBAR_BIN_TO_LIB}")
+  target_link_libraries(drawbar_exe PRIVATE drawbar_cli ${DRAWBAR_CLI_LIB})
+endif()
+
+# ---- benchmark (not a test): the static library, as before ---------------
 file(GLOB DRAWBAR_BENCH_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.c)
 if(DRAWBAR_BENCH_SRC)
   add_executable(drawbar_bench ${DRAWBAR_BENCH_SRC})
-  target_link_libraries(drawbar_bench PRIVATE drawbar_cli)
+  target_link_libraries(drawbar_bench PRIVATE drawbar_cli drawbar_static)
 endif()
 
+# ---- installation: cmake --install build [--prefix DIR] ------------------
 if(TARGET drawbar_exe)
-  install(TARGETS drawbar_exe RUNTIME DESTINATION bin)
+  install(TARGETS drawbar_exe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-install(FILES doc/drawbar.1 DESTINATION share/man/man1 OPTIONAL)
+install(FILES doc/drawbar.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+install(TARGETS drawbar_shared drawbar_static EXPORT drawbarTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(GLOB DRAWBAR_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/*.h)
+install(FILES ${DRAWBAR_HEADERS} ${PROJECT_BINARY_DIR}/include/drawbar_version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES examples/solve_standard.c examples/CMakeLists.txt
+        DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples OPTIONAL)
+# pkg-config: drawbar.pc (Libs.private lists OpenMP's flags as CMake found
+# them); its prefix is ${pcfiledir}/../.. (relocatable) unless the install
+# directories are absolute
+string(REPLACE ";" " " DRAWBAR_PC_OPENMP "${OpenMP_C_FLAGS}")
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(DRAWBAR_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(DRAWBAR_PC_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set(DRAWBAR_PC_INCLUDEDIR "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
+else()
+  file(RELATIVE_PATH _pc_up /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
+  set(DRAWBAR_PC_PREFIX "\${pcfiledir}/${_pc_up}")
+  set(DRAWBAR_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+  set(DRAWBAR_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/drawbar.pc.in ${PROJECT_BINARY_DIR}/drawbar.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/drawbar.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# CMake: find_package(drawbar) -> drawbar::drawbar, drawbar::drawbar_static
+set(DRAWBAR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/drawbar)
+install(EXPORT drawbarTargets NAMESPACE drawbar:: DESTINATION ${DRAWBAR_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/drawbarConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/drawbarConfig.cmake INSTALL_DESTINATION ${DRAWBAR_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/drawbarConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/drawbarConfig.cmake
+              ${PROJECT_BINARY_DIR}/drawbarConfigVersion.cmake
+        DESTINATION ${DRAWBAR_CMAKE_DIR})
 
 # ---- tests ---------------------------------------------------------------
 if(DRAWBAR_TESTS)
@@ -75,7 +173,8 @@ if(DRAWBAR_TESTS)
     get_filename_component(name ${t} NAME_WE)
     add_executable(${name} ${t})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-    target_link_libraries(${name} PRIVATE drawbar_cli PkgConfig::CMOCKA)
+    # the tests may include the dependencies' headers (cminpack.h) too
+    target_link_libraries(${name} PRIVATE drawbar_cli drawbar_static ${DRAWBAR_LIB_DEPS} PkgConfig::CMOCKA)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES
       ENVIRONMENT "DRAWBAR_EXE=$<TARGET_FILE:drawbar_exe>;DRAWBAR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -85,6 +184,17 @@ if(DRAWBAR_TESTS)
   if(TARGET test_failure_paths)
     target_link_options(test_failure_paths PRIVATE
       "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc")
+  endif()
+  # libdrawbar installed into a temporary prefix: exported symbols, SONAME,
+  # examples/solve_standard.c built with pkg-config and find_package
+  if(TARGET drawbar_exe)
+    set(_flags "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${CMAKE_BUILD_TYPE}}")
+    if(DRAWBAR_SANITIZE)
+      string(APPEND _flags " -fsanitize=address,undefined")
+    endif()
+    add_test(NAME install_example COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh
+             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER}
+             ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_BINDIR} "${_flags}")
   endif()
   # Data-driven CLI tests: one case per file under tests/cli/ (see tests/cli/README.md).
   if(EXISTS ${PROJECT_SOURCE_DIR}/tests/run_cli_cases.sh)
