@@ -48,10 +48,10 @@ int main(void)
 
     /* Slips and efficiencies are fractions; print them in per cent. */
     printf("libdrawbar %s\n", drawbar_version());
-    printf("slip s_f  %.3f %%\n", 100.0 * point.s_f);
-    printf("slip s_r  %.3f %%\n", 100.0 * point.s_r);
-    printf("eta_S     %.2f %%\n", 100.0 * point.eta_S);
-    printf("eta_M     %.2f %%\n", 100.0 * point.eta_M);
-    printf("eta_T     %.2f %%\n", 100.0 * point.eta_T);
+    printf("slip s_f  %7.3f %%\n", 100.0 * point.s_f);
+    printf("slip s_r  %7.3f %%\n", 100.0 * point.s_r);
+    printf("eta_S     %7.2f %%\n", 100.0 * point.eta_S);
+    printf("eta_M     %7.2f %%\n", 100.0 * point.eta_M);
+    printf("eta_T     %7.2f %%\n", 100.0 * point.eta_T);
     return 0;
 }
