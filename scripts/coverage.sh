@@ -15,7 +15,8 @@ build=${1:-build-cov}
 min=${2:-90}
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug \
-      -DCMAKE_C_FLAGS="--coverage -O0" -DCMAKE_EXE_LINKER_FLAGS="--coverage" >/dev/null
+      -DCMAKE_C_FLAGS="--coverage -O0" -DCMAKE_EXE_LINKER_FLAGS="--coverage" \
+      -DCMAKE_SHARED_LINKER_FLAGS="--coverage" >/dev/null
 cmake --build "$build" -j"$(nproc)" >/dev/null
 lcov --quiet --zerocounters --directory "$build"
 # the tests in parallel (each writes its own temporary files; libgcov

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PKGS="build-essential cmake pkg-config libcminpack-dev libinih-dev libcsv-dev
+PKGS="build-essential binutils cmake pkg-config libcminpack-dev libinih-dev libcsv-dev
       libplplot-dev plplot-driver-cairo liblapacke-dev libcmocka-dev
       clang libclang-rt-14-dev libomp-dev lcov valgrind cppcheck clang-tidy"
 missing=""

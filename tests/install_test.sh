@@ -18,6 +18,7 @@
 #  3. the installed drawbar executable runs from the prefix (RUNPATH
 #     $ORIGIN/../lib) and prints what the build tree's prints.
 set -euo pipefail
+export LC_ALL=C   # one sort order for comm and diff
 build=$(cd "$1" && pwd)
 src=$(cd "$2" && pwd)
 cc=$3
@@ -58,6 +59,18 @@ soname=$(readelf -d "$so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 # --defined-only listing excludes the undefined imports such as malloc or
 # the weak __cxa_finalize, __gmon_start__: so there is nothing to allow.)
 nm -D --defined-only "$so" | awk '{ print $NF }' | sort >"$tmp/exported"
+# A coverage build (--coverage) links GCC's libgcov.a into the library, and
+# libgcov defines some of its runtime with default visibility on purpose
+# (__gcov_master links the instrumented modules of a process): those
+# symbols, and only those, are not the library's.
+case " $cflags " in
+    *" --coverage "* | *" -fprofile-arcs "*)
+        gcov=$("$cc" -print-file-name=libgcov.a)
+        readelf -sW "$gcov" | awk '$5 == "GLOBAL" && $6 == "DEFAULT" && $7 != "UND" { print $8 }' |
+            sort -u >"$tmp/gcov"
+        comm -23 "$tmp/exported" "$tmp/gcov" >"$tmp/exported.own"
+        mv "$tmp/exported.own" "$tmp/exported" ;;
+esac
 grep -h '^DRAWBAR_API' "$prefix"/include/*.h | grep -o 'drawbar_[A-Za-z0-9_]*(' |
     tr -d '(' | sort -u >"$tmp/declared"
 if ! diff "$tmp/declared" "$tmp/exported" >"$tmp/sym.diff"; then
@@ -96,10 +109,12 @@ check_example pkg-config "$tmp/ex_pc"
 # (b) CMake package, shared: CMake sets the build RPATH itself
 cmake_example() { # NAME [-D...]
     local name=$1; shift
-    cmake -S "$src/examples" -B "$tmp/$name" -DCMAKE_PREFIX_PATH="$prefix" \
-          -DCMAKE_C_COMPILER="$cc" -DCMAKE_C_FLAGS="$cflags" "$@" >"$tmp/$name.log" 2>&1 &&
-        cmake --build "$tmp/$name" >>"$tmp/$name.log" 2>&1 ||
-        { cat "$tmp/$name.log" >&2; fail "$name: CMake build of the example"; }
+    if ! { cmake -S "$src/examples" -B "$tmp/$name" -DCMAKE_PREFIX_PATH="$prefix" \
+                 -DCMAKE_C_COMPILER="$cc" -DCMAKE_C_FLAGS="$cflags" "$@" &&
+           cmake --build "$tmp/$name"; } >"$tmp/$name.log" 2>&1; then
+        cat "$tmp/$name.log" >&2
+        fail "$name: CMake build of the example"
+    fi
 }
 cmake_example find_package
 needs_libdrawbar "$tmp/find_package/solve_standard" || fail "find_package build does not use libdrawbar.so.0"
@@ -127,8 +142,10 @@ if needs_libdrawbar "$exe"; then
     # shellcheck disable=SC2016
     readelf -d "$exe" | grep -q 'R.*PATH.*\[\$ORIGIN/' || fail "bin/drawbar has no \$ORIGIN RUNPATH"
     loaded=$(ldd "$exe" | awk '$1 == "libdrawbar.so.0" { print $3 }')
-    [ -n "$loaded" ] && [ "$(realpath "$loaded")" = "$(realpath "$libdir/libdrawbar.so.0")" ] ||
-        { ldd "$exe" >&2; fail "bin/drawbar does not load the installed libdrawbar.so.0"; }
+    if [ -z "$loaded" ] || [ "$(realpath "$loaded")" != "$(realpath "$libdir/libdrawbar.so.0")" ]; then
+        ldd "$exe" >&2
+        fail "bin/drawbar does not load the installed libdrawbar.so.0"
+    fi
 fi
 "$exe" solve --pull 27.5kN >"$tmp/cli_installed.txt" || fail "installed drawbar: exit status $?"
 cmp -s "$tmp/cli.txt" "$tmp/cli_installed.txt" || fail "installed drawbar prints other output"
