@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "drawbar.h"
+#include "../tests/test_errmsg.h"
 
 #define NOBS 30
 
@@ -74,7 +75,7 @@ int bench_calibration(FILE *out)
         drawbar_calib_result r;
         memset(&r, 0, sizeof r);
         char msg[256];
-        int st = drawbar_calib_fit(&sp, &r, msg, sizeof msg);
+        int st = test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg);
         if (st != DRAWBAR_OK) {
             fprintf(out, "calibration: fit failed: %s\n", msg);
             return 1;

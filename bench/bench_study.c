@@ -52,7 +52,7 @@ int bench_study(FILE *out)
         spec.threads = threads;
         for (int r = 0; r < REPEAT; r++) {
             drawbar_study_result res;
-            int rc = drawbar_study_run(&spec, &res);
+            int rc = drawbar_study_run(&spec, &res, NULL);
             if (rc != DRAWBAR_OK) {
                 fprintf(out, "study sweep: %s\n", drawbar_strerror(rc));
                 return 1;

@@ -463,8 +463,9 @@ int cmd_ballast(int argc, char **argv)
         return CLI_EXIT_NOEQUIL;
     }
     if (rc != DRAWBAR_OK) {
+        drawbar_error serr = *drawbar_solver_error(ws);
         drawbar_solver_free(ws);
-        return cli_status_exit(rc, "ballast");
+        return cli_status_exit_e(rc, "ballast", &serr);
     }
     /* The tyre-pressure advice, before anything is printed: an error
      * leaves no partial report. */

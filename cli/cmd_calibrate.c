@@ -561,14 +561,14 @@ static int prepare(run *R, cli_args *a)
             return CLI_EXIT_USAGE;
         }
     }
-    char msg[512];
-    if (drawbar_soil_check(&R->soil, msg, sizeof msg) != DRAWBAR_OK) {
-        cli_error_msg("soil %s: %s", R->soil_name, msg);
+    drawbar_error cerr_;
+    if (drawbar_soil_check(&R->soil, &cerr_) != DRAWBAR_OK) {
+        cli_error_msg("soil %s: %s", R->soil_name, cerr_.message);
         return CLI_EXIT_USAGE;
     }
     for (int t = 0; t < R->ntests && R->kind == DRAWBAR_CALIB_TRACTOR; t++)
-        if (drawbar_tractor_check(&R->tractors[t], msg, sizeof msg) != DRAWBAR_OK) {
-            cli_error_msg("tractor %s: %s", R->tractor_names[t], msg);
+        if (drawbar_tractor_check(&R->tractors[t], &cerr_) != DRAWBAR_OK) {
+            cli_error_msg("tractor %s: %s", R->tractor_names[t], cerr_.message);
             return CLI_EXIT_USAGE;
         }
     if ((rc = build_obs(R)) != 0)
@@ -1163,9 +1163,10 @@ int cli_calibrate_run(int argc, char **argv, int validate, FILE *out)
     if (rc == CLI_EXIT_OK)
         rc = prepare(R, &a);
     if (rc == CLI_EXIT_OK) {
-        char msg[1024];
-        int st = validate ? drawbar_calib_validate(&R->spec, &R->res, msg, sizeof msg)
-                          : drawbar_calib_fit(&R->spec, &R->res, msg, sizeof msg);
+        drawbar_error cerr_ = DRAWBAR_ERROR_INIT;
+        const char *msg = cerr_.message;
+        int st = validate ? drawbar_calib_validate(&R->spec, &R->res, &cerr_)
+                          : drawbar_calib_fit(&R->spec, &R->res, &cerr_);
         if (st == DRAWBAR_EINVAL) {
             cli_error_msg("%s: %s", a.cmd + 8, msg);
             rc = CLI_EXIT_USAGE;
@@ -1173,7 +1174,7 @@ int cli_calibrate_run(int argc, char **argv, int validate, FILE *out)
             cli_error_msg("%s: %s", a.cmd + 8, msg);
             rc = CLI_EXIT_NOCONV;
         } else if (st != DRAWBAR_OK) {
-            rc = cli_status_exit(st, a.cmd + 8);
+            rc = cli_status_exit_e(st, a.cmd + 8, &cerr_);
         }
     }
     if (rc == CLI_EXIT_OK && R->o.out)

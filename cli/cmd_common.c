@@ -182,17 +182,17 @@ int cli_setup_load(cli_setup *s)
             return CLI_EXIT_USAGE;
         }
     }
-    char msg[512];
-    if (drawbar_tractor_check(&s->tractor, msg, sizeof msg) != DRAWBAR_OK) {
-        cli_error_msg("tractor %s: %s", s->tractor_arg, msg);
+    drawbar_error cerr_;
+    if (drawbar_tractor_check(&s->tractor, &cerr_) != DRAWBAR_OK) {
+        cli_error_msg("tractor %s: %s", s->tractor_arg, cerr_.message);
         return CLI_EXIT_USAGE;
     }
-    if (drawbar_soil_check(&s->soil_front, msg, sizeof msg) != DRAWBAR_OK) {
-        cli_error_msg("front soil %s: %s", s->soil_front_name, msg);
+    if (drawbar_soil_check(&s->soil_front, &cerr_) != DRAWBAR_OK) {
+        cli_error_msg("front soil %s: %s", s->soil_front_name, cerr_.message);
         return CLI_EXIT_USAGE;
     }
-    if (drawbar_soil_check(&s->soil_rear, msg, sizeof msg) != DRAWBAR_OK) {
-        cli_error_msg("rear soil %s: %s", s->soil_rear_name, msg);
+    if (drawbar_soil_check(&s->soil_rear, &cerr_) != DRAWBAR_OK) {
+        cli_error_msg("rear soil %s: %s", s->soil_rear_name, cerr_.message);
         return CLI_EXIT_USAGE;
     }
     /* the empirical tyre models need a cone index under every tyre */
@@ -214,7 +214,15 @@ int cli_setup_load(cli_setup *s)
 
 int cli_status_exit(int status, const char *what)
 {
-    cli_error_msg("%s: %s", what, drawbar_strerror(status));
+    return cli_status_exit_e(status, what, NULL);
+}
+
+int cli_status_exit_e(int status, const char *what, const drawbar_error *e)
+{
+    if (e && e->status == status && e->message[0])
+        cli_error_msg("%s: %s", what, e->message);
+    else
+        cli_error_msg("%s: %s", what, drawbar_strerror(status));
     switch (status) {
     case DRAWBAR_OK:
         return CLI_EXIT_OK;

@@ -90,6 +90,7 @@ int cmd_curve(int argc, char **argv)
     memset(&info, 0, sizeof info);
     int rc = drawbar_curve(solver, t, &setup.soil_front, &setup.soil_rear,
                            (int)npoints, F_max, pts, &info);
+    drawbar_error serr = *drawbar_solver_error(solver);
     if (rc == DRAWBAR_ENOEQUIL && F_max > 0) {
         drawbar_point lim;
         int rl = drawbar_traction_limit(solver, t, &setup.soil_front,
@@ -104,7 +105,7 @@ int cmd_curve(int argc, char **argv)
     drawbar_solver_free(solver);
     if (rc != DRAWBAR_OK) {
         free(pts);
-        return cli_status_exit(rc, "curve");
+        return cli_status_exit_e(rc, "curve", &serr);
     }
 
     cli_point_context ctx = {setup.tractor_arg, setup.soil_front_name,

@@ -662,8 +662,9 @@ int cmd_field(int argc, char **argv)
                 cerr.msg);
         return CLI_EXIT_USAGE;
     }
-    char emsg[512];
-    if (drawbar_gearbox_check(&gb, t, emsg, sizeof emsg) != DRAWBAR_OK) {
+    drawbar_error cerr_;
+    char *emsg = cerr_.message;
+    if (drawbar_gearbox_check(&gb, t, &cerr_) != DRAWBAR_OK) {
         cli_error_msg("%s: [gearbox] %s", engine_file ? engine_file
                                                       : setup.tractor_arg,
                       emsg);
@@ -760,10 +761,11 @@ int cmd_field(int argc, char **argv)
                                      objective, pts, &best);
         }
     }
+    drawbar_error serr = *drawbar_solver_error(solver);
     drawbar_solver_free(solver);
     if (rc != DRAWBAR_OK && rc != DRAWBAR_ERANGE) {
         free(pts);
-        return cli_status_exit(rc, "field");
+        return cli_status_exit_e(rc, "field", &serr);
     }
 
     field_ctx c = {setup.tractor_arg, setup.soil_front_name,

@@ -133,10 +133,10 @@ int cmd_show(int argc, char **argv)
             return cli_usage_error(&a, "--set %s: not a %s parameter", sets[i],
                                    what);
     }
-    char msg[512];
-    if (is_tractor ? drawbar_tractor_check(&t, msg, sizeof msg)
-                   : drawbar_soil_check(&front, msg, sizeof msg)) {
-        cli_error_msg("%s %s: %s", what, name, msg);
+    drawbar_error cerr_;
+    if (is_tractor ? drawbar_tractor_check(&t, &cerr_)
+                   : drawbar_soil_check(&front, &cerr_)) {
+        cli_error_msg("%s %s: %s", what, name, cerr_.message);
         return CLI_EXIT_USAGE;
     }
 

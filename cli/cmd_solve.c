@@ -101,13 +101,14 @@ int cmd_solve(int argc, char **argv)
                                         &setup.soil_rear, &p)
                    : drawbar_solve(solver, t, &setup.soil_front,
                                    &setup.soil_rear, F, NULL, &p);
+    drawbar_error serr = *drawbar_solver_error(solver);
     drawbar_solver_free(solver);
     if (rc == DRAWBAR_ENOEQUIL && !sweet) {
         cli_no_equilibrium(t, F, &p);
         return CLI_EXIT_NOEQUIL;
     }
     if (rc != DRAWBAR_OK)
-        return cli_status_exit(rc, sweet ? "sweet spot" : "solve");
+        return cli_status_exit_e(rc, sweet ? "sweet spot" : "solve", &serr);
 
     drawbar_engine_point e, *ep = NULL;
     if (engine_arg || speed_arg) {

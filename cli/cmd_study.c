@@ -592,9 +592,10 @@ int cli_study_run(int argc, char **argv, FILE *out)
             return cli_usage_error(&a, "--pull: must be positive (eta_S is "
                                    "undefined at zero pull)");
     }
-    int rc = drawbar_study_check(&spec, err, sizeof err);
+    drawbar_error cerr_;
+    int rc = drawbar_study_check(&spec, &cerr_);
     if (rc != DRAWBAR_OK)
-        return cli_usage_error(&a, "%s", err);
+        return cli_usage_error(&a, "%s", cerr_.message);
 
     /* The output directory. */
     outdir od;
@@ -628,7 +629,7 @@ int cli_study_run(int argc, char **argv, FILE *out)
     }
     drawbar_study_result res;
     memset(&res, 0, sizeof res);
-    rc = drawbar_study_run(&spec, &res);
+    rc = drawbar_study_run(&spec, &res, &cerr_);
     if (rc != DRAWBAR_OK)
         return cli_status_exit(rc, "study");
     int np = spec.nparams;

@@ -194,9 +194,9 @@ int cmd_wheel(int argc, char **argv)
             return CLI_EXIT_USAGE;
         }
     }
-    char msg[512];
-    if (drawbar_soil_check(&soil, msg, sizeof msg) != DRAWBAR_OK) {
-        cli_error_msg("soil %s: %s", soil_arg, msg);
+    drawbar_error cerr_;
+    if (drawbar_soil_check(&soil, &cerr_) != DRAWBAR_OK) {
+        cli_error_msg("soil %s: %s", soil_arg, cerr_.message);
         return CLI_EXIT_USAGE;
     }
 
@@ -233,7 +233,7 @@ int cmd_wheel(int argc, char **argv)
         if (rc != DRAWBAR_OK) {
             char what[64];
             snprintf(what, sizeof what, "wheel at slip %g", slips[i]);
-            status = cli_status_exit(rc, what);
+            status = cli_status_exit_e(rc, what, drawbar_solver_error(solver));
             break;
         }
     }

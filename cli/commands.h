@@ -114,6 +114,10 @@ const drawbar_soil_preset *cli_find_soil_preset(const char *name);
  * "drawbar: WHAT: drawbar_strerror(status)" first. */
 int cli_status_exit(int status, const char *what);
 
+/* The same, printing "drawbar: WHAT: MESSAGE" with the message of the
+ * library's report e when it has one for this status (e may be NULL). */
+int cli_status_exit_e(int status, const char *what, const drawbar_error *e);
+
 /* Parse a pull: a force with a unit ("27.5kN", "27500") or a fraction of
  * the tractor's weight ("0.3W", "0.3 W").  Returns 0, or -1 with a message
  * in err. */

@@ -546,7 +546,8 @@ static int read_engine(const parsed *p, const drawbar_tractor *t,
         e->omega_high_idle = e->omega_rated * (1.0 + d);
     }
     char msg[512];
-    if (drawbar_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
+    drawbar_error cerr_;
+    if (cli_check_msg(drawbar_engine_check(e, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
         set_err(err, "%s:%d: [engine] %s", f, p->sec_line[S_ENGINE], msg);
         return -1;
     }
@@ -605,7 +606,7 @@ static int read_engine(const parsed *p, const drawbar_tractor *t,
     if (vtd) {
         if (parse_one(p, l, "tau_d", vtd, "none", &g->tau_d, err))
             return -1;
-        if (drawbar_gearbox_check(g, t, msg, sizeof msg) != DRAWBAR_OK) {
+        if (cli_check_msg(drawbar_gearbox_check(g, t, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
             set_err(err, "%s:%d: %s", f, l, msg);
             return -1;
         }
@@ -678,7 +679,7 @@ static int read_engine(const parsed *p, const drawbar_tractor *t,
                              e->fuel_density, e->map_sfc + r * nt, nt, err))
             return -1;
     }
-    if (drawbar_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
+    if (cli_check_msg(drawbar_engine_check(e, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
         set_err(err, "%s:%d: [fuel] %s", f, p->sec_line[S_FUEL], msg);
         return -1;
     }
@@ -804,7 +805,8 @@ int cli_load_implement(const char *file, drawbar_implement *imp, char *name,
     if (drawbar_implement_from_d497(F_i, A, B, C, w, d, imp) != DRAWBAR_OK) {
         drawbar_implement x = {F_i, A, B, C, w, d};
         char msg[256];
-        drawbar_implement_check(&x, msg, sizeof msg);
+        drawbar_error cerr_;
+        cli_check_msg(drawbar_implement_check(&x, &cerr_), &cerr_, msg, sizeof msg);
         set_err(err, "%s:%d: %s", file, p->sec_line[S_IMPLEMENT], msg);
         goto out;
     }

@@ -1035,7 +1035,8 @@ static int finish_tractor(parse_ctx *c, drawbar_tractor *out)
     }
     t.wheel_model = c->wheel_model;
     char msg[512];
-    if (drawbar_tractor_check(&t, msg, sizeof msg) != DRAWBAR_OK) {
+    drawbar_error cerr_;
+    if (cli_check_msg(drawbar_tractor_check(&t, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
         char field[32] = "";
         size_t k = strcspn(msg, ":");
         if (k < sizeof field) {
@@ -1124,7 +1125,8 @@ static int finish_soil(parse_ctx *c, drawbar_soil *out)
         }
     }
     char msg[512];
-    if (drawbar_soil_check(&s, msg, sizeof msg) != DRAWBAR_OK) {
+    drawbar_error cerr_;
+    if (cli_check_msg(drawbar_soil_check(&s, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
         char field[32] = "";
         size_t k = strcspn(msg, ":");
         if (k < sizeof field) {
@@ -1219,7 +1221,8 @@ static int set_soil_key(const char *key, const drawbar_param *p,
     }
     drawbar_soil trial = *soil;
     drawbar_soil_set(&trial, p->name, v);
-    if (drawbar_soil_check(&trial, msg, sizeof msg) != DRAWBAR_OK) {
+    drawbar_error cerr_;
+    if (cli_check_msg(drawbar_soil_check(&trial, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
         set_check_error(err, key, msg);
         return -1;
     }
@@ -1328,7 +1331,8 @@ int cli_apply_set(const char *assignment, drawbar_tractor *t,
         set_error(err, "--set: %s: %s", key, msg);
         return -1;
     }
-    if (drawbar_tractor_check(&trial, msg, sizeof msg) != DRAWBAR_OK) {
+    drawbar_error cerr_;
+    if (cli_check_msg(drawbar_tractor_check(&trial, &cerr_), &cerr_, msg, sizeof msg) != DRAWBAR_OK) {
         set_check_error(err, key, msg);
         return -1;
     }

@@ -43,7 +43,22 @@
 #define DRAWBAR_CLI_INPUT_H
 
 #include <stdio.h>
+#include <string.h>
 #include "drawbar.h"
+
+/* The status of a library check; on failure the message of its report e
+ * copied into msg (size n), for the messages built around it. */
+static inline int cli_check_msg(int status, const drawbar_error *e, char *msg,
+                                size_t n)
+{
+    if (status != DRAWBAR_OK && n > 0) {
+        size_t len = strlen(e->message);
+        len = len < n ? len : n - 1;
+        memcpy(msg, e->message, len);
+        msg[len] = '\0';
+    }
+    return status;
+}
 
 typedef struct {
     char msg[1024]; /* the full message, ready to print */

@@ -141,9 +141,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         is_preset_or_null(setup.soil_front_arg, 0) &&
         is_preset_or_null(setup.soil_rear_arg, 0) &&
         cli_setup_load(&setup) == CLI_EXIT_OK) {
-        FUZZ_ASSERT(drawbar_tractor_check(&setup.tractor, NULL, 0) == DRAWBAR_OK);
-        FUZZ_ASSERT(drawbar_soil_check(&setup.soil_front, NULL, 0) == DRAWBAR_OK);
-        FUZZ_ASSERT(drawbar_soil_check(&setup.soil_rear, NULL, 0) == DRAWBAR_OK);
+        FUZZ_ASSERT(drawbar_tractor_check(&setup.tractor, NULL) == DRAWBAR_OK);
+        FUZZ_ASSERT(drawbar_soil_check(&setup.soil_front, NULL) == DRAWBAR_OK);
+        FUZZ_ASSERT(drawbar_soil_check(&setup.soil_rear, NULL) == DRAWBAR_OK);
     }
     free(buf);
     return 0;

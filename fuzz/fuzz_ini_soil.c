@@ -31,7 +31,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_ASSERT(fuzz_message_ok(err.msg, sizeof err.msg));
         return 0;
     }
-    FUZZ_ASSERT(drawbar_soil_check(&s, NULL, 0) == DRAWBAR_OK);
+    FUZZ_ASSERT(drawbar_soil_check(&s, NULL) == DRAWBAR_OK);
 
     const char *copy = fuzz_path(1);
     FILE *f = fopen(copy, "w");

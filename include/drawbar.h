@@ -23,6 +23,25 @@
  *    residuals are checked).  Quantities that are undefined at a point (K_P
  *    and eta_S at zero pull) are NaN and flagged as such; a caller that
  *    prints must test the flag, not print the NaN.
+ *  - Errors: every call that can fail on user input says what was wrong in
+ *    a drawbar_error report (which key, which value, its limit and why).
+ *    Checks, readers, drawbar_study_run and the calibration calls take a
+ *    trailing `drawbar_error *err` (NULL allowed); the calls that take a
+ *    drawbar_solver record it in the solver instead, read it with
+ *    drawbar_solver_error (SQLite's sqlite3_errmsg(db) style).
+ *  - Structs that may gain fields have an initialiser: drawbar_X_init (or,
+ *    where it fills useful values, drawbar_X_default).  Initialise before
+ *    setting fields, so that a later version's new fields get their
+ *    defaults.  Every result struct has an _init too.
+ *  - Ownership of results that hold memory (drawbar_study_result,
+ *    drawbar_calib_result): the result must have been _init'ed (or zeroed,
+ *    or _free'd) before its first use.  A call that fills it frees what it
+ *    holds first, so one result can be filled again and again without
+ *    freeing in between; on failure the call leaves it empty (no arrays),
+ *    safe to _free.  _free releases the arrays and leaves the result
+ *    _init'ed; it accepts NULL and may be called twice.
+ *  - Checks and _free functions accept NULL (a check reports
+ *    DRAWBAR_EINVAL, "no soil given" etc.).
  */
 #ifndef DRAWBAR_H
 #define DRAWBAR_H
@@ -186,9 +205,15 @@ DRAWBAR_API int drawbar_soil_get(const drawbar_soil *soil, const char *name, dou
 
 /* Check a whole soil: every value finite and within range, and the
  * combinations the model needs (c_1 + c_2 < 1 so that theta_m < theta_1 up to
- * full slip).  On failure returns DRAWBAR_EINVAL and, when msg != NULL,
- * writes "field: what is wrong and what is allowed" into msg. */
-DRAWBAR_API int drawbar_soil_check(const drawbar_soil *soil, char *msg, size_t msglen);
+ * full slip).  On failure returns DRAWBAR_EINVAL and, when err != NULL,
+ * fills it: key = the field, value = its value, message "field: what is
+ * wrong and what is allowed (what the field is)".  soil == NULL:
+ * DRAWBAR_EINVAL, "no soil given". */
+DRAWBAR_API int drawbar_soil_check(const drawbar_soil *soil, drawbar_error *err);
+
+/* Zero every field of *soil (0 = "not given" for the optional inputs):
+ * call before filling a soil field by field. */
+DRAWBAR_API void drawbar_soil_init(drawbar_soil *soil);
 
 /* Soil presets of the thesis: "lete-sand" (Table 2.1), "tilled-clayey-loam",
  * "tilled-loam", "untilled-loam" (Table 3.1), "light-tilled-loam"
@@ -211,42 +236,6 @@ DRAWBAR_API int drawbar_soil_preset_get(const char *name, drawbar_soil *soil);
 /* ------------------------------------------------------------------------ */
 /* Tractor (MODEL.md sections 2, 4, 7, 9)                                    */
 /* ------------------------------------------------------------------------ */
-
-typedef struct {
-    double W;      /* tractor weight (total vertical load), N                 */
-    double B;      /* wheelbase l1 + l2, m                                   */
-    double K_M;    /* static fraction of W on the rear axle, l1 / B, -       */
-    double r_f;    /* front tyre kinetic rolling radius, m                   */
-    double r_r;    /* rear tyre kinetic rolling radius, m                    */
-    double b_f;    /* contact width of one front tyre, m                     */
-    double b_r;    /* contact width of one rear tyre, m                      */
-    double h;      /* drawbar (hitch point) height above ground, m           */
-    double L;      /* front wheel lead L = K_W tau_d - 1, (2.7), -           */
-    double eta_tr; /* transmission efficiency engine -> gearbox output, -    */
-    double tau_tr; /* gearbox ratio, engine speed / rear axle speed, -       */
-    int drive;     /* enum drawbar_drive: DRAWBAR_DRIVE_MFWD (0, default)
-                      or DRAWBAR_DRIVE_2WD (front axle disengaged, its
-                      wheels towed: M_f = 0 and s_f free)                   */
-    /* ---- tyre models (MODEL.md section 10 and the flexible tyre) ---- */
-    int wheel_model; /* enum drawbar_wheel_model: DRAWBAR_WHEEL_WONG_REECE
-                        (0, default), or an empirical cone-index model     */
-    /* Tyre geometry per axle (front _f, rear _r), used by the empirical
-     * models and the flexible tyre; 0 = not given, derived: d = 2 r,
-     * h_s = 0.65 b (the 65-series of the presets), delta = 0.2 h_s (the
-     * typical deflection of the ASAE D497 data).                          */
-    double d_f, d_r;         /* overall (unloaded) tyre diameter, m         */
-    double h_s_f, h_s_r;     /* tyre section height, m                      */
-    double delta_f, delta_r; /* tyre deflection under load, m               */
-    /* Flexible tyre (Wong-Reece model only): inflation pressure p_i and
-     * carcass stiffness p_c of each axle's tyres.  0 pressure = a rigid
-     * wheel (the thesis's model).  With p_i > 0 the tyre is flexible when
-     * p_i + p_c is below Bekker's critical pressure (1.50); see
-     * src/tyre_flexible.c.                                                 */
-    double tyre_pressure_front; /* p_i, Pa                                  */
-    double tyre_pressure_rear;  /* p_i, Pa                                  */
-    double carcass_stiffness_front; /* p_c, Pa (ground pressure p_i + p_c)  */
-    double carcass_stiffness_rear;  /* p_c, Pa                              */
-} drawbar_tractor;
 
 /* Wheel (tyre) model of a tractor (drawbar_tractor.wheel_model).  Every
  * model gives, per wheel and for a slip s, the horizontal force H,
@@ -273,6 +262,42 @@ enum drawbar_drive {
     DRAWBAR_DRIVE_2WD = 1   /* rear axle only; the front wheels are towed   */
 };
 
+typedef struct {
+    double W;      /* tractor weight (total vertical load), N                 */
+    double B;      /* wheelbase l1 + l2, m                                   */
+    double K_M;    /* static fraction of W on the rear axle, l1 / B, -       */
+    double r_f;    /* front tyre kinetic rolling radius, m                   */
+    double r_r;    /* rear tyre kinetic rolling radius, m                    */
+    double b_f;    /* contact width of one front tyre, m                     */
+    double b_r;    /* contact width of one rear tyre, m                      */
+    double h;      /* drawbar (hitch point) height above ground, m           */
+    double L;      /* front wheel lead L = K_W tau_d - 1, (2.7), -           */
+    double eta_tr; /* transmission efficiency engine -> gearbox output, -    */
+    double tau_tr; /* gearbox ratio, engine speed / rear axle speed, -       */
+    enum drawbar_drive drive; /* DRAWBAR_DRIVE_MFWD (0, default)
+                      or DRAWBAR_DRIVE_2WD (front axle disengaged, its
+                      wheels towed: M_f = 0 and s_f free)                   */
+    /* ---- tyre models (MODEL.md section 10 and the flexible tyre) ---- */
+    enum drawbar_wheel_model wheel_model; /* DRAWBAR_WHEEL_WONG_REECE
+                        (0, default), or an empirical cone-index model     */
+    /* Tyre geometry per axle (front _f, rear _r), used by the empirical
+     * models and the flexible tyre; 0 = not given, derived: d = 2 r,
+     * h_s = 0.65 b (the 65-series of the presets), delta = 0.2 h_s (the
+     * typical deflection of the ASAE D497 data).                          */
+    double d_f, d_r;         /* overall (unloaded) tyre diameter, m         */
+    double h_s_f, h_s_r;     /* tyre section height, m                      */
+    double delta_f, delta_r; /* tyre deflection under load, m               */
+    /* Flexible tyre (Wong-Reece model only): inflation pressure p_i and
+     * carcass stiffness p_c of each axle's tyres.  0 pressure = a rigid
+     * wheel (the thesis's model).  With p_i > 0 the tyre is flexible when
+     * p_i + p_c is below Bekker's critical pressure (1.50); see
+     * src/tyre_flexible.c.                                                 */
+    double tyre_pressure_front; /* p_i, Pa                                  */
+    double tyre_pressure_rear;  /* p_i, Pa                                  */
+    double carcass_stiffness_front; /* p_c, Pa (ground pressure p_i + p_c)  */
+    double carcass_stiffness_rear;  /* p_c, Pa                              */
+} drawbar_tractor;
+
 /* The tractor parameter table (W, B, K_M, r_f, r_r, b_f, b_r, h, L, eta_tr,
  * tau_tr; aliases mass, front_axle_share, lead; derived K_W, tau_d, l1, l2). */
 DRAWBAR_API const drawbar_param *drawbar_tractor_params(size_t *count);
@@ -287,7 +312,11 @@ DRAWBAR_API int drawbar_tractor_get(const drawbar_tractor *t, const char *name, 
  * below the top of the rear tyres (h < 2 r_r, so that the moment arm h - r_r
  * of (2.1) lies within the wheel), and a known drive mode.  Same message
  * convention as drawbar_soil_check. */
-DRAWBAR_API int drawbar_tractor_check(const drawbar_tractor *t, char *msg, size_t msglen);
+DRAWBAR_API int drawbar_tractor_check(const drawbar_tractor *t, drawbar_error *err);
+
+/* Zero every field of *t: drive DRAWBAR_DRIVE_MFWD, the Wong-Reece wheel,
+ * rigid tyres, tyre geometry derived (0 = not given). */
+DRAWBAR_API void drawbar_tractor_init(drawbar_tractor *t);
 
 /* K_W = r_f / r_r and tau_d = (1 + L) / K_W of a tractor. */
 DRAWBAR_API double drawbar_tractor_K_W(const drawbar_tractor *t);
@@ -334,7 +363,7 @@ typedef struct {
                            must all be below it; default 1e-10 (MODEL.md
                            asks for 1e-9) */
     int max_iter;       /* Newton iterations per attempt; default 50 */
-    int method;         /* enum drawbar_method */
+    enum drawbar_method method; /* default DRAWBAR_METHOD_NEWTON */
 } drawbar_options;
 
 #define DRAWBAR_QUAD_MAX 256
@@ -349,7 +378,15 @@ typedef struct drawbar_solver drawbar_solver;
  * of memory or when opts is invalid (check with drawbar_options_check). */
 DRAWBAR_API drawbar_solver *drawbar_solver_alloc(const drawbar_options *opts);
 DRAWBAR_API void drawbar_solver_free(drawbar_solver *solver); /* accepts NULL */
-DRAWBAR_API int drawbar_options_check(const drawbar_options *opts, char *msg, size_t msglen);
+DRAWBAR_API int drawbar_options_check(const drawbar_options *opts, drawbar_error *err);
+
+/* The report of the last call made with this solver (drawbar_solve,
+ * drawbar_curve, drawbar_field_solve, ...): status DRAWBAR_OK and an empty
+ * message when it succeeded; otherwise its status, the key and value at
+ * fault (e.g. key "F_DP", value "1000000") and a message saying which value
+ * is wrong, its limit and why.  Valid until the next call on the solver;
+ * NULL for a NULL solver.  Like the solver, one per thread. */
+DRAWBAR_API const drawbar_error *drawbar_solver_error(const drawbar_solver *solver);
 
 /* Number of integrand (quadrature node) evaluations made by this workspace
  * since it was allocated or last reset; for benchmarks. */
@@ -719,7 +756,7 @@ typedef struct {
 
 /* What to fit.  Fill with drawbar_calib_default, then change fields. */
 typedef struct {
-    int kind;                 /* enum drawbar_calib_kind                    */
+    enum drawbar_calib_kind kind; /* tractor or wheel data                  */
     int ntests;               /* number of tests, >= 1                      */
     const drawbar_tractor *tractors; /* tractor data: tractors[ntests]      */
     double r, b;              /* wheel data: radius and contact width, m    */
@@ -757,8 +794,7 @@ DRAWBAR_API void drawbar_calib_default(drawbar_calib_spec *spec);
  * ranges with the start inside them, channels of the data's kind, more
  * residuals than fitted parameters.  DRAWBAR_EINVAL with
  * "what: why" in msg. */
-DRAWBAR_API int drawbar_calib_check(const drawbar_calib_spec *spec, char *msg,
-                        size_t msglen);
+DRAWBAR_API int drawbar_calib_check(const drawbar_calib_spec *spec, drawbar_error *err);
 
 /* Correlation above which two fitted parameters are reported as not
  * separable by the data (drawbar_calib_result.confounded). */
@@ -843,15 +879,16 @@ typedef struct {
 } drawbar_calib_result;
 
 /*
- * Fit the parameters in spec->fit to the observations.  *res must be
- * zeroed or freed before the call (it is freed on failure).  Returns
+ * Fit the parameters in spec->fit to the observations.  *res follows the
+ * ownership rule of the Conventions (drawbar_calib_result_init before its
+ * first use; what it holds is freed first; empty on failure).  Returns
  * DRAWBAR_OK (then read lm_info and the penalties: observations above the
- * limit are counted in n_above_limit), DRAWBAR_EINVAL (bad spec, message in
- * msg), DRAWBAR_ENOMEM, or the status of the model at every start when no
- * start could be evaluated at all.
+ * limit are counted in n_above_limit), DRAWBAR_EINVAL (bad spec, report in
+ * *err), DRAWBAR_ENOMEM, or the status of the model at every start when no
+ * start could be evaluated at all (also reported in *err; err may be NULL).
  */
 DRAWBAR_API int drawbar_calib_fit(const drawbar_calib_spec *spec,
-                      drawbar_calib_result *res, char *msg, size_t msglen);
+                      drawbar_calib_result *res, drawbar_error *err);
 
 /*
  * Validation: the same model values and statistics with spec->soil and
@@ -859,11 +896,13 @@ DRAWBAR_API int drawbar_calib_fit(const drawbar_calib_spec *spec,
  * standard errors and correlations are NaN and fit is 0.
  */
 DRAWBAR_API int drawbar_calib_validate(const drawbar_calib_spec *spec,
-                           drawbar_calib_result *res, char *msg,
-                           size_t msglen);
+                           drawbar_calib_result *res, drawbar_error *err);
 
 /* Free the arrays of a result and zero it; accepts NULL. */
 DRAWBAR_API void drawbar_calib_result_free(drawbar_calib_result *res);
+
+/* Zero a result (no arrays held): before its first use. */
+DRAWBAR_API void drawbar_calib_result_init(drawbar_calib_result *res);
 
 /* ---- end of calibration declarations ------------------------------------ */
 
@@ -925,7 +964,7 @@ typedef struct {
                                 omega_rated; governor droop
                                 (omega_high_idle - omega_rated)/omega_rated */
     double fuel_density;     /* kg/m^3 (0: DRAWBAR_DIESEL_DENSITY)          */
-    int fuel_model;          /* enum drawbar_fuel_model                     */
+    enum drawbar_fuel_model fuel_model; /* ASABE or map                     */
     /* DRAWBAR_FUEL_MAP only: specific consumption sfc[i*map_ntorque + j]
      * (kg/J; 1 g/kWh = 2.7778e-10 kg/J) at (map_omega[i], map_torque[j]),
      * both axes strictly increasing, 2..DRAWBAR_FUEL_MAP_MAX nodes. */
@@ -954,13 +993,16 @@ DRAWBAR_API void drawbar_engine_init(drawbar_engine *e);
  * positive torques, rated speed = last speed, high idle above it, a valid
  * fuel model and map (positive finite sfc).  DRAWBAR_EINVAL with
  * "field: what is wrong and what is allowed" in msg. */
-DRAWBAR_API int drawbar_engine_check(const drawbar_engine *e, char *msg, size_t msglen);
+DRAWBAR_API int drawbar_engine_check(const drawbar_engine *e, drawbar_error *err);
 
 /* Check a gearbox (1..MAX gears, finite positive ratios, non-empty names)
  * and, when t != NULL and g->tau_d > 0, that tau_d agrees with the
  * tractor's (1 + L) / K_W to 1e-9 relative. */
 DRAWBAR_API int drawbar_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
-                          char *msg, size_t msglen);
+                          drawbar_error *err);
+
+/* Zero *g (no gears, tau_d not given). */
+DRAWBAR_API void drawbar_gearbox_init(drawbar_gearbox *g);
 
 /* Full-load torque curve alone (Steffen interpolation), N m, at omega
  * (rad/s) in [omega[0], omega_rated]; NaN outside.  *dM_domega (may be
@@ -1047,8 +1089,10 @@ DRAWBAR_API int drawbar_implement_from_d497(double F_i, double A, double B, doub
 
 /* Check: F_i > 0, A > 0, B >= 0, C >= 0 (the draft never falls with
  * speed), width and depth positive, all finite. */
-DRAWBAR_API int drawbar_implement_check(const drawbar_implement *imp, char *msg,
-                            size_t msglen);
+DRAWBAR_API int drawbar_implement_check(const drawbar_implement *imp, drawbar_error *err);
+
+/* Zero *imp (fill it with drawbar_implement_from_d497 or field by field). */
+DRAWBAR_API void drawbar_implement_init(drawbar_implement *imp);
 
 /* The draft D(v), N, at travel speed v >= 0 (m/s). */
 DRAWBAR_API double drawbar_implement_draft(const drawbar_implement *imp, double v);
@@ -1081,7 +1125,7 @@ DRAWBAR_API const char *drawbar_field_limit_str(int limit);
 
 /* What the tractor is asked to do. */
 typedef struct {
-    int mode;          /* enum drawbar_field_mode                          */
+    enum drawbar_field_mode mode; /* what fixes the operating point       */
     double omega_e;    /* DRAWBAR_FIELD_ENGINE_SPEED: engine speed, rad/s  */
     double v;          /* DRAWBAR_FIELD_TRAVEL_SPEED: travel speed, m/s    */
     double F_DP;       /* drawbar pull, N, when implement == NULL          */
@@ -1094,7 +1138,7 @@ typedef struct {
 typedef struct {
     int status;        /* DRAWBAR_OK; DRAWBAR_ERANGE when limit != 0 (no
                           point in this gear); or the solver's failure     */
-    int limit;         /* enum drawbar_field_limit                         */
+    enum drawbar_field_limit limit; /* why there is no point (or none)    */
     int gear;          /* index into the gearbox                           */
     double tau;        /* its ratio, engine speed / rear axle speed, -     */
     drawbar_point point;         /* the equilibrium at the pull (with
@@ -1276,7 +1320,7 @@ typedef struct {
     int nparams;               /* varied parameters, 1..MAX_PARAMS         */
     drawbar_study_param params[DRAWBAR_STUDY_MAX_PARAMS];
                                /* params[nparams-1] varies fastest         */
-    int gradient;              /* enum drawbar_gradient_method             */
+    enum drawbar_gradient_method gradient; /* how eta is differentiated   */
     double delta;              /* central-difference step in x*, default
                                   1e-4                                     */
     int threads;               /* OpenMP threads; 0: the OpenMP default    */
@@ -1296,8 +1340,7 @@ DRAWBAR_API void drawbar_study_default(drawbar_study_spec *spec);
 /* Check a spec: known, distinct, numeric parameter names, ranges inside the
  * parameters' physical ranges, level counts, pull, delta, soils, tractor.
  * DRAWBAR_EINVAL / DRAWBAR_EUNKNOWN with "what: why" in msg. */
-DRAWBAR_API int drawbar_study_check(const drawbar_study_spec *spec, char *msg,
-                        size_t msglen);
+DRAWBAR_API int drawbar_study_check(const drawbar_study_spec *spec, drawbar_error *err);
 
 /* Number of configurations of a spec (product of the level counts), 0 for
  * an invalid count. */
@@ -1351,14 +1394,20 @@ typedef struct {
  * its own sweet spot (cold).  Gradients are computed at every solved point.
  *
  * Returns DRAWBAR_OK when the study ran (individual configurations may
- * still have failed: see status[]), DRAWBAR_EINVAL for a bad spec,
- * DRAWBAR_ENOMEM.  *res must be zeroed or freed before the call; it is
- * freed on failure.
+ * still have failed: see status[]), DRAWBAR_EINVAL for a bad spec (the
+ * report of drawbar_study_check in *err, which may be NULL),
+ * DRAWBAR_ENOMEM.  *res follows the ownership rule of the Conventions
+ * (drawbar_study_result_init before its first use; what it holds is freed
+ * first; empty on failure).
  */
-DRAWBAR_API int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res);
+DRAWBAR_API int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res,
+                      drawbar_error *err);
 
 /* Free the arrays of a result and zero it; accepts NULL. */
 DRAWBAR_API void drawbar_study_result_free(drawbar_study_result *res);
+
+/* Zero a result (no arrays held): before its first use. */
+DRAWBAR_API void drawbar_study_result_init(drawbar_study_result *res);
 
 /* Summary of the direction cosines of one parameter for one efficiency. */
 typedef struct {
@@ -1635,6 +1684,27 @@ DRAWBAR_API int drawbar_tyre_pressure_advice(drawbar_solver *solver,
                                  const drawbar_soil *soil_rear, double F_DP,
                                  const drawbar_tyre_pressure_options *opts,
                                  drawbar_tyre_pressure_result *out);
+
+/* ------------------------------------------------------------------------ */
+/* Initialisers of the other structs                                        */
+/* ------------------------------------------------------------------------ */
+
+/* Each zeroes its struct (statuses DRAWBAR_OK, enums their 0 value, no
+ * pointers held) and accepts NULL.  The input structs: initialise, then set
+ * the fields you need.  The result structs: the calls fill them completely
+ * on success; initialising them keeps a result read after a failure
+ * defined. */
+DRAWBAR_API void drawbar_field_spec_init(drawbar_field_spec *spec);
+DRAWBAR_API void drawbar_point_init(drawbar_point *p);
+DRAWBAR_API void drawbar_wheel_init(drawbar_wheel *w);
+DRAWBAR_API void drawbar_engine_point_init(drawbar_engine_point *p);
+DRAWBAR_API void drawbar_curve_info_init(drawbar_curve_info *info);
+DRAWBAR_API void drawbar_flexible_tyre_init(drawbar_flexible_tyre *f);
+DRAWBAR_API void drawbar_field_point_init(drawbar_field_point *p);
+DRAWBAR_API void drawbar_circulation_init(drawbar_circulation *c);
+DRAWBAR_API void drawbar_cosine_summary_init(drawbar_cosine_summary *c);
+DRAWBAR_API void drawbar_ballast_result_init(drawbar_ballast_result *r);
+DRAWBAR_API void drawbar_tyre_pressure_result_init(drawbar_tyre_pressure_result *r);
 
 #ifdef __cplusplus
 }

@@ -85,7 +85,7 @@ static double path_eta(const path *pa, double m, drawbar_point *p, int *status)
 {
     drawbar_tractor tb;
     ballasted(pa, m, &tb);
-    int rc = drawbar_tractor_check(&tb, NULL, 0);
+    int rc = drawbar_tractor_check(&tb, NULL);
     if (rc == DRAWBAR_OK)
         rc = drawbar_solve(pa->ws, &tb, pa->sf, pa->sr, pa->F, NULL, p);
     if (status)
@@ -229,7 +229,7 @@ static int advise_side(path *pa, int dir, double k_now_opt, double m_cap,
     return DRAWBAR_OK;
 }
 
-int drawbar_ballast_advice(drawbar_solver *ws, const drawbar_tractor *t,
+static int ballast_advice_run(drawbar_solver *ws, const drawbar_tractor *t,
                            const drawbar_soil *sf, const drawbar_soil *sr,
                            double F_DP, const drawbar_ballast_options *opts,
                            drawbar_ballast_result *out)
@@ -239,8 +239,13 @@ int drawbar_ballast_advice(drawbar_solver *ws, const drawbar_tractor *t,
         drawbar_ballast_options_default(&def);
         opts = &def;
     }
+    if (dbi_rig_check(t, sf, sr, &ws->err) != DRAWBAR_OK)
+        return DRAWBAR_EINVAL;
+    if (!(F_DP > 0.0) || !isfinite(F_DP))
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, "F_DP", F_DP, "%g N: the "
+                             "advice needs a positive, finite working pull", F_DP);
     if (!ws || !t || !sf || !sr || !out || !(F_DP > 0.0) || !isfinite(F_DP)
-        || drawbar_tractor_check(t, NULL, 0) != DRAWBAR_OK
+        || drawbar_tractor_check(t, NULL) != DRAWBAR_OK
         || !(opts->front_arm >= 0.0) || !(opts->rear_arm >= 0.0)
         || !isfinite(opts->front_arm) || !isfinite(opts->rear_arm)
         || !(opts->max_mass >= 0.0) || !isfinite(opts->max_mass)
@@ -273,6 +278,18 @@ int drawbar_ballast_advice(drawbar_solver *ws, const drawbar_tractor *t,
         return rc;
     pa.d = -(t->B + opts->rear_arm);
     return advise_side(&pa, +1, out->K_M_opt, m_cap, k_hi, &out->rear);
+}
+
+int drawbar_ballast_advice(drawbar_solver *ws, const drawbar_tractor *t,
+                           const drawbar_soil *sf, const drawbar_soil *sr,
+                           double F_DP, const drawbar_ballast_options *opts,
+                           drawbar_ballast_result *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = ballast_advice_run(ws, t, sf, sr, F_DP, opts, out);
+    return dbi_solver_end(ws, rc, "drawbar_ballast_advice");
 }
 
 /* ---- tyre inflation pressure advice ---------------------------------------
@@ -335,8 +352,8 @@ int drawbar_tyre_pressure_range(const drawbar_tractor *t,
     }
     if (!t || !p_min || !p_max || (axle != 0 && axle != 1)
         || !pressure_options_ok(opts)
-        || drawbar_tractor_check(t, NULL, 0) != DRAWBAR_OK
-        || (ref && drawbar_tractor_check(ref, NULL, 0) != DRAWBAR_OK))
+        || drawbar_tractor_check(t, NULL) != DRAWBAR_OK
+        || (ref && drawbar_tractor_check(ref, NULL) != DRAWBAR_OK))
         return DRAWBAR_EINVAL;
     if (!ref)
         ref = t;
@@ -384,7 +401,7 @@ static double press_eta(press_ctx *c, double pf, double pr, drawbar_point *p,
     drawbar_tractor tb = *c->t;
     tb.tyre_pressure_front = pf;
     tb.tyre_pressure_rear = pr;
-    int rc = drawbar_tractor_check(&tb, NULL, 0);
+    int rc = drawbar_tractor_check(&tb, NULL);
     if (rc == DRAWBAR_OK)
         rc = drawbar_solve(c->ws, &tb, c->sf, c->sr, c->F, NULL, p);
     c->solves++;
@@ -439,7 +456,7 @@ static void press_golden(press_ctx *c, press_best *b, int k, double lo,
 #undef AT
 }
 
-int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,
+static int tyre_pressure_advice_run(drawbar_solver *ws, const drawbar_tractor *t,
                                  const drawbar_soil *sf, const drawbar_soil *sr,
                                  double F_DP,
                                  const drawbar_tyre_pressure_options *opts,
@@ -450,11 +467,21 @@ int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,
         drawbar_tyre_pressure_options_default(&def);
         opts = &def;
     }
+    if (dbi_rig_check(t, sf, sr, &ws->err) != DRAWBAR_OK)
+        return DRAWBAR_EINVAL;
+    if (!(F_DP > 0.0) || !isfinite(F_DP))
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, "F_DP", F_DP, "%g N: the "
+                             "advice needs a positive, finite working pull", F_DP);
+    if (t->wheel_model != DRAWBAR_WHEEL_WONG_REECE)
+        return dbi_error_set(&ws->err, DRAWBAR_EINVAL, NULL, 0, "wheel_model",
+                             drawbar_wheel_model_name((int)t->wheel_model),
+                             "only the Wong-Reece wheel has a flexible tyre whose "
+                             "pressure matters");
     if (!ws || !t || !sf || !sr || !out || !(F_DP > 0.0) || !isfinite(F_DP)
         || !pressure_options_ok(opts)
-        || drawbar_tractor_check(t, NULL, 0) != DRAWBAR_OK
-        || drawbar_soil_check(sf, NULL, 0) != DRAWBAR_OK
-        || drawbar_soil_check(sr, NULL, 0) != DRAWBAR_OK
+        || drawbar_tractor_check(t, NULL) != DRAWBAR_OK
+        || drawbar_soil_check(sf, NULL) != DRAWBAR_OK
+        || drawbar_soil_check(sr, NULL) != DRAWBAR_OK
         || t->wheel_model != DRAWBAR_WHEEL_WONG_REECE)
         return DRAWBAR_EINVAL;
     memset(out, 0, sizeof *out);
@@ -537,4 +564,17 @@ int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,
     }
     out->solves = c.solves;
     return DRAWBAR_OK;
+}
+
+int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,
+                                 const drawbar_soil *sf, const drawbar_soil *sr,
+                                 double F_DP,
+                                 const drawbar_tyre_pressure_options *opts,
+                                 drawbar_tyre_pressure_result *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = tyre_pressure_advice_run(ws, t, sf, sr, F_DP, opts, out);
+    return dbi_solver_end(ws, rc, "drawbar_tyre_pressure_advice");
 }

@@ -32,7 +32,7 @@
 #include <cminpack.h>
 #include <omp.h>
 
-#include "drawbar.h"
+#include "internal.h"
 
 #define NP DRAWBAR_CALIB_NPARAMS
 #define NCH DRAWBAR_NCHANNELS
@@ -615,7 +615,7 @@ static double profile_walk(const drawbar_calib_spec *spec, const double *scale,
         drawbar_soil soil;
         double excess;
         x_to_soil(&spec->soil, xs, &soil, &excess);
-        if (drawbar_soil_check(&soil, NULL, 0) != DRAWBAR_OK) {
+        if (drawbar_soil_check(&soil, NULL) != DRAWBAR_OK) {
             *at_bound = 1;
             return d_in;
         }
@@ -698,105 +698,77 @@ static void profiles(const drawbar_calib_spec *spec, const fitctx *c,
 
 /* ---- checking a spec ------------------------------------------------------ */
 
-static int fail(char *msg, size_t len, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-
-static int fail(char *msg, size_t len, const char *fmt, ...)
-{
-    if (msg && len) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(msg, len, fmt, ap);
-        va_end(ap);
-    }
-    return DRAWBAR_EINVAL;
-}
-
 static int check_common(const drawbar_calib_spec *spec, unsigned fit,
-                        char *msg, size_t len)
+                        drawbar_error *err)
 {
-    char sub[512];
+    int rc;
     if (!spec)
-        return fail(msg, len, "spec: NULL");
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "spec", NULL, "NULL");
     if (spec->kind != DRAWBAR_CALIB_TRACTOR && spec->kind != DRAWBAR_CALIB_WHEEL)
-        return fail(msg, len, "kind: %d is neither tractor (0) nor wheel (1)",
+        return dbi_error_num(err, DRAWBAR_EINVAL, "kind", spec->kind, "%d is neither tractor (0) nor wheel (1)",
                     spec->kind);
     if (spec->ntests < 1)
-        return fail(msg, len, "ntests: %d, need at least one test",
+        return dbi_error_num(err, DRAWBAR_EINVAL, "ntests", spec->ntests, "%d, need at least one test",
                     spec->ntests);
     if (spec->nobs == 0 || !spec->obs)
-        return fail(msg, len, "observations: none");
-    if (drawbar_soil_check(&spec->soil, sub, sizeof sub) != DRAWBAR_OK)
-        return fail(msg, len, "start soil: %s", sub);
-    if (drawbar_options_check(&spec->options, sub, sizeof sub) != DRAWBAR_OK)
-        return fail(msg, len, "options: %s", sub);
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "observations", NULL, "none");
+    if ((rc = drawbar_soil_check(&spec->soil, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "start soil: ");
+    if ((rc = drawbar_options_check(&spec->options, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "options: ");
     unsigned kindmask = spec->kind == DRAWBAR_CALIB_TRACTOR
                       ? DRAWBAR_CH_TRACTOR_MASK : DRAWBAR_CH_WHEEL_MASK;
     if (spec->channels == 0 || (spec->channels & ~kindmask))
-        return fail(msg, len, "channels: mask 0x%x: use eta_T, s_f, s_r, K_T, "
+        return dbi_error_num(err, DRAWBAR_EINVAL, "channels", spec->channels, "mask 0x%x: use eta_T, s_f, s_r, K_T, "
                     "M_f, M_r for tractor tests, H, M, z for wheel tests",
                     spec->channels);
     if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
         if (!spec->tractors)
-            return fail(msg, len, "tractors: NULL");
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "tractors", NULL, "NULL");
         for (int t = 0; t < spec->ntests; t++)
-            if (drawbar_tractor_check(&spec->tractors[t], sub, sizeof sub)
-                != DRAWBAR_OK) {
-                if (msg && len)
-                    snprintf(msg, len, "tractor of test %d: %s", t, sub);
-                return DRAWBAR_EINVAL;
-            }
+            if ((rc = drawbar_tractor_check(&spec->tractors[t], err)) != DRAWBAR_OK)
+                return dbi_error_prefix(err, rc, "tractor of test %d: ", t);
         if (spec->eta_tr > 0 && !(spec->eta_tr < 1.0))
-            return fail(msg, len, "eta_tr: %g must be below 1",
+            return dbi_error_num(err, DRAWBAR_EINVAL, "eta_tr", spec->eta_tr, "%g must be below 1",
                         spec->eta_tr);
     } else {
         if (!(spec->r > 0 && isfinite(spec->r)))
-            return fail(msg, len, "r: %g m, the wheel radius must be positive",
+            return dbi_error_num(err, DRAWBAR_EINVAL, "r", spec->r, "%g m, the wheel radius must be positive",
                         spec->r);
         if (!(spec->b > 0 && isfinite(spec->b)))
-            return fail(msg, len, "b: %g m, the wheel width must be positive",
+            return dbi_error_num(err, DRAWBAR_EINVAL, "b", spec->b, "%g m, the wheel width must be positive",
                         spec->b);
         if (fit >> DRAWBAR_CALIB_ETA_TR & 1u)
-            return fail(msg, len, "fit: eta_tr is a tractor parameter and "
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "fit", "eta_tr",
+                                 "eta_tr is a tractor parameter and "
                         "cannot be fitted to single-wheel data");
     }
     if (fit & ~((1u << NP) - 1u))
-        return fail(msg, len, "fit: mask 0x%x has unknown bits", fit);
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "fit", NULL, "mask 0x%x has unknown bits", fit);
     size_t nres = 0;
     size_t chcount[NCH] = {0};
     for (size_t i = 0; i < spec->nobs; i++) {
         const drawbar_calib_obs *o = &spec->obs[i];
         if (o->test < 0 || o->test >= spec->ntests) {
-            if (msg && len)
-                snprintf(msg, len, "observation %zu: test %d is not 0..%d", i,
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: test %d is not 0..%d", i,
                          o->test, spec->ntests - 1);
-            return DRAWBAR_EINVAL;
         }
         if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
             if (!(o->F_DP > 0 && isfinite(o->F_DP))) {
-                if (msg && len)
-                    snprintf(msg, len, "observation %zu: F_DP = %g N, a "
+                return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: F_DP = %g N, a "
                              "drawbar test point needs a positive pull", i,
                              o->F_DP);
-                return DRAWBAR_EINVAL;
             }
         } else if (!(o->V > 0 && isfinite(o->V)) || !(o->s > -1.0 && o->s <= 1.0)) {
-            if (msg && len)
-                snprintf(msg, len, "observation %zu: W = %g N, s = %g: need a "
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: W = %g N, s = %g: need a "
                          "positive load and -1 < s <= 1", i, o->V, o->s);
-            return DRAWBAR_EINVAL;
         }
         for (int ch = 0; ch < NCH; ch++) {
             if (!(spec->channels >> ch & 1u))
                 continue;
             if (isinf(o->y[ch])) {
-                if (msg && len)
-                    snprintf(msg, len, "observation %zu: %s is infinite", i,
+                return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: %s is infinite", i,
                              channel_names[ch]);
-                return DRAWBAR_EINVAL;
             }
             if (isfinite(o->y[ch])) {
                 nres++;
@@ -806,10 +778,8 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
     }
     for (int ch = 0; ch < NCH; ch++) {
         if ((spec->channels >> ch & 1u) && chcount[ch] == 0) {
-            if (msg && len)
-                snprintf(msg, len, "channel %s: no observation measured it",
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "channel %s: no observation measured it",
                          channel_names[ch]);
-            return DRAWBAR_EINVAL;
         }
     }
     int p = 0;
@@ -824,10 +794,8 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
         p++;
         double lo = spec->lower[k], hi = spec->upper[k];
         if (!(isfinite(lo) && isfinite(hi) && lo < hi)) {
-            if (msg && len)
-                snprintf(msg, len, "%s: bounds %g .. %g: need finite lower < "
-                         "upper", param_names[k], lo, hi);
-            return DRAWBAR_EINVAL;
+            return dbi_error_num(err, DRAWBAR_EINVAL, param_names[k], isfinite(lo) ? hi : lo,
+                                 "bounds %g .. %g: need finite lower < upper", lo, hi);
         }
         /* both bounds must give a valid soil / eta_tr */
         int bad = 0;
@@ -842,55 +810,44 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
                 bad = lo < tab[q].min || (tab[q].min_open && lo == tab[q].min)
                    || hi > tab[q].max || (tab[q].max_open && hi == tab[q].max);
                 if (bad) {
-                    if (msg && len)
-                        snprintf(msg, len, "%s: bounds %g .. %g are outside "
-                                 "its physical range %s%g .. %g%s",
-                                 param_names[k], lo, hi,
+                    return dbi_error_num(err, DRAWBAR_EINVAL, param_names[k], lo, "bounds %g .. %g are outside "
+                                 "its physical range %s%g .. %g%s", lo, hi,
                                  tab[q].min_open ? "(" : "[", tab[q].min,
                                  tab[q].max, tab[q].max_open ? ")" : "]");
-                    return DRAWBAR_EINVAL;
                 }
             }
         }
         if (bad) {
-            if (msg && len)
-                snprintf(msg, len, "eta_tr: bounds %g .. %g: need 0 < lower < "
-                         "upper < 1", lo, hi);
-            return DRAWBAR_EINVAL;
+            return dbi_error_num(err, DRAWBAR_EINVAL, "eta_tr", lo, "bounds %g .. %g: "
+                                 "need 0 < lower < upper < 1", lo, hi);
         }
         if (!(x0[k] >= lo && x0[k] <= hi)) {
-            if (msg && len)
-                snprintf(msg, len, "%s: start value %g is outside its bounds "
-                         "%g .. %g", param_names[k], x0[k], lo, hi);
-            return DRAWBAR_EINVAL;
+            return dbi_error_num(err, DRAWBAR_EINVAL, param_names[k], x0[k], "start value %g "
+                                 "is outside its bounds %g .. %g", x0[k], lo, hi);
         }
     }
     if (fit && nres <= (size_t)p) {
-        if (msg && len)
-            snprintf(msg, len, "%zu measured values cannot determine %d "
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "%zu measured values cannot determine %d "
                      "parameters: need more observations than fitted "
                      "parameters", nres, p);
-        return DRAWBAR_EINVAL;
     }
     if (spec->starts < 1 || spec->starts > 256)
-        return fail(msg, len, "starts: %d, allowed 1 .. 256", spec->starts);
+        return dbi_error_num(err, DRAWBAR_EINVAL, "starts", spec->starts, "%d, allowed 1 .. 256", spec->starts);
     if (spec->max_fev < 1)
-        return fail(msg, len, "max_fev: %d, must be positive", spec->max_fev);
+        return dbi_error_num(err, DRAWBAR_EINVAL, "max_fev", spec->max_fev, "%d, must be positive", spec->max_fev);
     if (spec->threads < 0)
-        return fail(msg, len, "threads: %d, must be >= 0", spec->threads);
+        return dbi_error_num(err, DRAWBAR_EINVAL, "threads", spec->threads, "%d, must be >= 0", spec->threads);
     return DRAWBAR_OK;
 }
 
-int drawbar_calib_check(const drawbar_calib_spec *spec, char *msg,
-                        size_t msglen)
+int drawbar_calib_check(const drawbar_calib_spec *spec, drawbar_error *err)
 {
-    if (msg && msglen)
-        msg[0] = '\0';
     if (!spec)
-        return fail(msg, msglen, "spec: NULL");
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "spec", NULL,
+                             "no calibration spec given (NULL pointer)");
     if (spec->fit == 0)
-        return fail(msg, msglen, "fit: no parameter to fit");
-    return check_common(spec, spec->fit, msg, msglen);
+        return dbi_error_num(err, DRAWBAR_EINVAL, "fit", 0, "no parameter to fit");
+    return check_common(spec, spec->fit, err);
 }
 
 /* ---- results ------------------------------------------------------------- */
@@ -1025,7 +982,7 @@ static int x_valid(const drawbar_calib_spec *spec, const double *x)
     drawbar_soil s;
     double excess;
     x_to_soil(&spec->soil, x, &s, &excess);
-    if (drawbar_soil_check(&s, NULL, 0) != DRAWBAR_OK)
+    if (drawbar_soil_check(&s, NULL) != DRAWBAR_OK)
         return 0;
     if (spec->kind == DRAWBAR_CALIB_TRACTOR
         && !(x[DRAWBAR_CALIB_ETA_TR] > 0 && x[DRAWBAR_CALIB_ETA_TR] < 1.0))
@@ -1194,13 +1151,14 @@ static double equivalent_optima(const fitctx *c, const start_result *sr,
 }
 
 int drawbar_calib_fit(const drawbar_calib_spec *spec,
-                      drawbar_calib_result *res, char *msg, size_t msglen)
+                      drawbar_calib_result *res, drawbar_error *err)
 {
     double t0 = omp_get_wtime();
-    if (msg && msglen)
-        msg[0] = '\0';
-    drawbar_calib_result_free(res);
-    int rc = drawbar_calib_check(spec, msg, msglen);
+    if (!res)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
+                             "no result given (NULL pointer)");
+    drawbar_calib_result_free(res); /* the ownership rule of drawbar.h */
+    int rc = drawbar_calib_check(spec, err);
     if (rc != DRAWBAR_OK)
         return rc;
     rc = result_alloc(res, spec);
@@ -1235,8 +1193,8 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
     if (best < 0) {
         free(sr);
         drawbar_calib_result_free(res);
-        if (msg && msglen)
-            snprintf(msg, msglen, "the model could not be evaluated from any "
+        dbi_error_set(err, DRAWBAR_ENOCONV, NULL, 0, NULL, NULL,
+                      "the model could not be evaluated from any "
                      "of the %d starts", ns);
         return DRAWBAR_ENOCONV;
     }
@@ -1278,13 +1236,14 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
 }
 
 int drawbar_calib_validate(const drawbar_calib_spec *spec,
-                           drawbar_calib_result *res, char *msg, size_t msglen)
+                           drawbar_calib_result *res, drawbar_error *err)
 {
     double t0 = omp_get_wtime();
-    if (msg && msglen)
-        msg[0] = '\0';
-    drawbar_calib_result_free(res);
-    int rc = check_common(spec, 0u, msg, msglen);
+    if (!res)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
+                             "no result given (NULL pointer)");
+    drawbar_calib_result_free(res); /* the ownership rule of drawbar.h */
+    int rc = check_common(spec, 0u, err);
     if (rc != DRAWBAR_OK)
         return rc;
     rc = result_alloc(res, spec);

@@ -115,11 +115,17 @@ static int windup_band(drawbar_solver *ws, const drawbar_tractor *t,
     return DRAWBAR_OK;
 }
 
-int drawbar_curve(drawbar_solver *ws, const drawbar_tractor *t,
+static int curve_run(drawbar_solver *ws, const drawbar_tractor *t,
                   const drawbar_soil *sf, const drawbar_soil *sr, int npoints,
                   double F_max, drawbar_point *pts, drawbar_curve_info *info)
 {
-    if (!ws || !pts || npoints < 2 || !isfinite(F_max) || dbi_rig_check(t, sf, sr))
+    if (!pts || npoints < 2 || !isfinite(F_max))
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, pts ? "npoints" : "points",
+                             pts && npoints >= 2 ? F_max : npoints, pts && npoints >= 2
+                             ? "F_max: %g N is not a finite pull" : "%g: a curve needs "
+                             "an array of at least 2 points", pts && npoints >= 2 ? F_max
+                             : npoints);
+    if (dbi_rig_check(t, sf, sr, &ws->err))
         return DRAWBAR_EINVAL;
     drawbar_point lim;
     int rc = drawbar_traction_limit(ws, t, sf, sr, &lim);
@@ -155,11 +161,22 @@ int drawbar_curve(drawbar_solver *ws, const drawbar_tractor *t,
     return windup_band(ws, t, sf, sr, info);
 }
 
-int drawbar_sweet_spot(drawbar_solver *ws, const drawbar_tractor *t,
+int drawbar_curve(drawbar_solver *ws, const drawbar_tractor *t,
+                  const drawbar_soil *sf, const drawbar_soil *sr, int npoints,
+                  double F_max, drawbar_point *pts, drawbar_curve_info *info)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = curve_run(ws, t, sf, sr, npoints, F_max, pts, info);
+    return dbi_solver_end(ws, rc, "drawbar_curve");
+}
+
+static int sweet_spot_run(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr,
                        drawbar_point *out)
 {
-    if (!ws || !out || dbi_rig_check(t, sf, sr))
+    if (!out || dbi_rig_check(t, sf, sr, &ws->err))
         return DRAWBAR_EINVAL;
     enum { N = 13 };
     drawbar_point pts[N];
@@ -169,4 +186,15 @@ int drawbar_sweet_spot(drawbar_solver *ws, const drawbar_tractor *t,
         return rc;
     *out = info.sweet;
     return DRAWBAR_OK;
+}
+
+int drawbar_sweet_spot(drawbar_solver *ws, const drawbar_tractor *t,
+                       const drawbar_soil *sf, const drawbar_soil *sr,
+                       drawbar_point *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = sweet_spot_run(ws, t, sf, sr, out);
+    return dbi_solver_end(ws, rc, "drawbar_sweet_spot");
 }

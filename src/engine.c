@@ -26,7 +26,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "drawbar.h"
+#include "internal.h"
 
 #define PI_ 3.14159265358979323846
 #define RPM (2.0 * PI_ / 60.0)
@@ -34,11 +34,6 @@
 #define G_PER_KWH 2.7777777777777777e-10
 #define L_PER_KWH 2.7777777777777777e-10
 
-#define MSG(...)                                                           \
-    do {                                                                   \
-        if (msg && msglen)                                                 \
-            snprintf(msg, msglen, __VA_ARGS__);                            \
-    } while (0)
 
 void drawbar_engine_init(drawbar_engine *e)
 {
@@ -60,136 +55,115 @@ static int strictly_increasing(const double *x, int n, int *bad)
     return 1;
 }
 
-int drawbar_engine_check(const drawbar_engine *e, char *msg, size_t msglen)
+/* The fuel map part of drawbar_engine_check. */
+static int fuel_map_check(const drawbar_engine *e, drawbar_error *err)
 {
-    if (!e) {
-        MSG("engine: missing");
-        return DRAWBAR_EINVAL;
-    }
-    if (e->npoints < 2 || e->npoints > DRAWBAR_ENGINE_MAX_POINTS) {
-        if (msg && msglen)
-            snprintf(msg, msglen,
-                     "speeds: the full-load curve has %d points: give 2 to %d",
-                     e->npoints, DRAWBAR_ENGINE_MAX_POINTS);
-        return DRAWBAR_EINVAL;
-    }
     int bad = 0;
-    if (!strictly_increasing(e->omega, e->npoints, &bad)) {
-        MSG("speeds: point %d (%.6g rad/s) is not a positive speed above "
-            "the previous one: speeds must be strictly increasing",
-            bad + 1, e->omega[bad]);
-        return DRAWBAR_EINVAL;
-    }
-    for (int i = 0; i < e->npoints; i++) {
-        if (!isfinite(e->torque[i]) || !(e->torque[i] > 0.0)) {
-            MSG("torques: point %d (%.6g N m) must be a positive torque",
-                i + 1, e->torque[i]);
-            return DRAWBAR_EINVAL;
-        }
-    }
-    double last = e->omega[e->npoints - 1];
-    if (!(fabs(e->omega_rated - last) <= 1e-12 * last)) {
-        MSG("rated_speed: %.6g rad/s is not the last speed of the full-load "
-            "curve (%.6g rad/s): the curve ends at the rated speed, above it "
-            "the governor line applies", e->omega_rated, last);
-        return DRAWBAR_EINVAL;
-    }
-    if (!isfinite(e->omega_high_idle) || !(e->omega_high_idle > e->omega_rated)
-        || !(e->omega_high_idle < 2.0 * e->omega_rated)) {
-        MSG("high_idle: %.6g rad/s must lie above the rated speed (%.6g "
-            "rad/s) and below twice it (a governor droop above 0 and below "
-            "100 %%)", e->omega_high_idle, e->omega_rated);
-        return DRAWBAR_EINVAL;
-    }
-    if (!(e->fuel_density == 0.0
-          || (isfinite(e->fuel_density) && e->fuel_density > 500.0
-              && e->fuel_density < 1200.0))) {
-        MSG("density: %.6g kg/m^3 is not a liquid fuel's: allowed 500 to "
-            "1200 kg/m^3", e->fuel_density);
-        return DRAWBAR_EINVAL;
-    }
-    if (e->fuel_model == DRAWBAR_FUEL_ASABE)
-        return DRAWBAR_OK;
-    if (e->fuel_model != DRAWBAR_FUEL_MAP) {
-        MSG("fuel model: %d is not one: allowed DRAWBAR_FUEL_ASABE (0) or "
-            "DRAWBAR_FUEL_MAP (1)", e->fuel_model);
-        return DRAWBAR_EINVAL;
-    }
     if (e->map_nomega < 2 || e->map_nomega > DRAWBAR_FUEL_MAP_MAX
-        || e->map_ntorque < 2 || e->map_ntorque > DRAWBAR_FUEL_MAP_MAX) {
-        if (msg && msglen)
-            snprintf(msg, msglen,
-                     "fuel map: %d speeds x %d torques: give 2 to %d of each",
-                     e->map_nomega, e->map_ntorque, DRAWBAR_FUEL_MAP_MAX);
-        return DRAWBAR_EINVAL;
-    }
-    if (!strictly_increasing(e->map_omega, e->map_nomega, &bad)) {
-        MSG("fuel map speeds: node %d (%.6g rad/s) must be positive and "
-            "above the previous one", bad + 1, e->map_omega[bad]);
-        return DRAWBAR_EINVAL;
-    }
-    if (!strictly_increasing(e->map_torque, e->map_ntorque, &bad)) {
-        MSG("fuel map torques: node %d (%.6g N m) must be positive and "
-            "above the previous one", bad + 1, e->map_torque[bad]);
-        return DRAWBAR_EINVAL;
-    }
+        || e->map_ntorque < 2 || e->map_ntorque > DRAWBAR_FUEL_MAP_MAX)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "fuel map",
+                             e->map_nomega < 2 || e->map_nomega > DRAWBAR_FUEL_MAP_MAX
+                                 ? e->map_nomega : e->map_ntorque,
+                             "%d speeds x %d torques: give 2 to %d of each",
+                             e->map_nomega, e->map_ntorque, DRAWBAR_FUEL_MAP_MAX);
+    if (!strictly_increasing(e->map_omega, e->map_nomega, &bad))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "fuel map speeds", e->map_omega[bad],
+                             "node %d (%.6g rad/s) must be positive and above "
+                             "the previous one", bad + 1, e->map_omega[bad]);
+    if (!strictly_increasing(e->map_torque, e->map_ntorque, &bad))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "fuel map torques", e->map_torque[bad],
+                             "node %d (%.6g N m) must be positive and above "
+                             "the previous one", bad + 1, e->map_torque[bad]);
     for (int i = 0; i < e->map_nomega * e->map_ntorque; i++) {
         double s = e->map_sfc[i];
         /* 50 .. 5000 g/kWh: anything else is a unit mistake */
-        if (!isfinite(s) || !(s > 50.0 * G_PER_KWH) || !(s < 5000.0 * G_PER_KWH)) {
-            if (msg && msglen)
-                snprintf(msg, msglen,
-                         "fuel map: value %d of speed row %d (%.6g g/kWh) is "
-                         "not a specific consumption: allowed 50 to 5000 g/kWh",
-                         i % e->map_ntorque + 1, i / e->map_ntorque + 1,
-                         s / G_PER_KWH);
-            return DRAWBAR_EINVAL;
-        }
+        if (!isfinite(s) || !(s > 50.0 * G_PER_KWH) || !(s < 5000.0 * G_PER_KWH))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "fuel map", s / G_PER_KWH,
+                                 "value %d of speed row %d (%.6g g/kWh) is not a "
+                                 "specific consumption: allowed 50 to 5000 g/kWh",
+                                 i % e->map_ntorque + 1, i / e->map_ntorque + 1,
+                                 s / G_PER_KWH);
     }
     return DRAWBAR_OK;
 }
 
-int drawbar_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
-                          char *msg, size_t msglen)
+int drawbar_engine_check(const drawbar_engine *e, drawbar_error *err)
 {
-    if (!g || g->ngears < 1 || g->ngears > DRAWBAR_GEARS_MAX) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "ratios: %d gears: give 1 to %d",
-                     g ? g->ngears : 0, DRAWBAR_GEARS_MAX);
-        return DRAWBAR_EINVAL;
-    }
+    if (!e)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "engine", NULL,
+                             "no engine given (NULL pointer)");
+    if (e->npoints < 2 || e->npoints > DRAWBAR_ENGINE_MAX_POINTS)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "speeds", e->npoints,
+                             "the full-load curve has %d points: give 2 to %d",
+                             e->npoints, DRAWBAR_ENGINE_MAX_POINTS);
+    int bad = 0;
+    if (!strictly_increasing(e->omega, e->npoints, &bad))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "speeds", e->omega[bad],
+                             "point %d (%.6g rad/s) is not a positive speed above "
+                             "the previous one: speeds must be strictly increasing",
+                             bad + 1, e->omega[bad]);
+    for (int i = 0; i < e->npoints; i++)
+        if (!isfinite(e->torque[i]) || !(e->torque[i] > 0.0))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "torques", e->torque[i],
+                                 "point %d (%.6g N m) must be a positive torque",
+                                 i + 1, e->torque[i]);
+    double last = e->omega[e->npoints - 1];
+    if (!(fabs(e->omega_rated - last) <= 1e-12 * last))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "rated_speed", e->omega_rated,
+                             "%.6g rad/s is not the last speed of the full-load "
+                             "curve (%.6g rad/s): the curve ends at the rated speed, "
+                             "above it the governor line applies", e->omega_rated, last);
+    if (!isfinite(e->omega_high_idle) || !(e->omega_high_idle > e->omega_rated)
+        || !(e->omega_high_idle < 2.0 * e->omega_rated))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "high_idle", e->omega_high_idle,
+                             "%.6g rad/s must lie above the rated speed (%.6g "
+                             "rad/s) and below twice it (a governor droop above 0 "
+                             "and below 100 %%)", e->omega_high_idle, e->omega_rated);
+    if (!(e->fuel_density == 0.0
+          || (isfinite(e->fuel_density) && e->fuel_density > 500.0
+              && e->fuel_density < 1200.0)))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "density", e->fuel_density,
+                             "%.6g kg/m^3 is not a liquid fuel's: allowed 500 to "
+                             "1200 kg/m^3", e->fuel_density);
+    if (e->fuel_model == DRAWBAR_FUEL_ASABE)
+        return DRAWBAR_OK;
+    if (e->fuel_model != DRAWBAR_FUEL_MAP)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "fuel model", (int)e->fuel_model,
+                             "%d is not one: allowed DRAWBAR_FUEL_ASABE (0) or "
+                             "DRAWBAR_FUEL_MAP (1)", (int)e->fuel_model);
+    return fuel_map_check(e, err);
+}
+
+int drawbar_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
+                          drawbar_error *err)
+{
+    if (!g)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "gearbox", NULL,
+                             "no gearbox given (NULL pointer)");
+    if (g->ngears < 1 || g->ngears > DRAWBAR_GEARS_MAX)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "ratios", g->ngears,
+                             "%d gears: give 1 to %d", g->ngears, DRAWBAR_GEARS_MAX);
     for (int i = 0; i < g->ngears; i++) {
-        if (!isfinite(g->tau[i]) || !(g->tau[i] > 0.0) || !(g->tau[i] < 1e4)) {
-            if (msg && msglen)
-                snprintf(msg, msglen,
-                         "ratios: gear %d (%.6g) must be a ratio engine speed / "
-                         "rear axle speed above 0 and below 10000",
-                         i + 1, g->tau[i]);
-            return DRAWBAR_EINVAL;
-        }
-        if (!g->name[i][0] || !memchr(g->name[i], '\0', DRAWBAR_GEAR_NAME)) {
-            if (msg && msglen)
-                snprintf(msg, msglen, "names: gear %d has no name (1 to %d "
-                         "characters)", i + 1, DRAWBAR_GEAR_NAME - 1);
-            return DRAWBAR_EINVAL;
-        }
+        if (!isfinite(g->tau[i]) || !(g->tau[i] > 0.0) || !(g->tau[i] < 1e4))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "ratios", g->tau[i],
+                                 "gear %d (%.6g) must be a ratio engine speed / "
+                                 "rear axle speed above 0 and below 10000",
+                                 i + 1, g->tau[i]);
+        if (!g->name[i][0] || !memchr(g->name[i], '\0', DRAWBAR_GEAR_NAME))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "names", i + 1,
+                                 "gear %d has no name (1 to %d characters)",
+                                 i + 1, DRAWBAR_GEAR_NAME - 1);
     }
-    if (!(g->tau_d == 0.0 || (isfinite(g->tau_d) && g->tau_d > 0.0))) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "tau_d: %.6g must be a positive ratio",
-                     g->tau_d);
-        return DRAWBAR_EINVAL;
-    }
+    if (!(g->tau_d == 0.0 || (isfinite(g->tau_d) && g->tau_d > 0.0)))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "tau_d", g->tau_d,
+                             "%.6g must be a positive ratio", g->tau_d);
     if (t && g->tau_d > 0.0) {
         double td = drawbar_tractor_tau_d(t);
-        if (!(fabs(g->tau_d - td) <= 1e-9 * td)) {
-            if (msg && msglen)
-                snprintf(msg, msglen,
-                         "tau_d: %.10g does not match the tractor's lead: "
-                         "(1 + L) / K_W = %.10g; give the lead once",
-                         g->tau_d, td);
-            return DRAWBAR_EINVAL;
-        }
+        if (!(fabs(g->tau_d - td) <= 1e-9 * td))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "tau_d", g->tau_d,
+                                 "%.10g does not match the tractor's lead: "
+                                 "(1 + L) / K_W = %.10g; give the lead once",
+                                 g->tau_d, td);
     }
     return DRAWBAR_OK;
 }

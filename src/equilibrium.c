@@ -512,20 +512,36 @@ static void cold_start(const sysctx *c, double F, double *u)
 
 /* ---- argument checks ------------------------------------------------------ */
 
-int dbi_rig_check(const drawbar_tractor *t, const drawbar_soil *sf, const drawbar_soil *sr)
+int dbi_rig_check(const drawbar_tractor *t, const drawbar_soil *sf,
+                  const drawbar_soil *sr, drawbar_error *err)
 {
-    if (!t || !sf || !sr)
-        return DRAWBAR_EINVAL;
-    if (drawbar_tractor_check(t, NULL, 0) || drawbar_soil_check(sf, NULL, 0)
-        || drawbar_soil_check(sr, NULL, 0))
-        return DRAWBAR_EINVAL;
-    if (!(sf->k_c / t->b_f + sf->k_phi > 0.0) || !(sr->k_c / t->b_r + sr->k_phi > 0.0))
-        return DRAWBAR_EINVAL;
+    int rc;
+    if ((rc = drawbar_tractor_check(t, err)) != DRAWBAR_OK)
+        return rc;
+    if ((rc = drawbar_soil_check(sf, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "front soil: ");
+    if ((rc = drawbar_soil_check(sr, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "rear soil: ");
+    for (int axle = 0; axle < 2; axle++) {
+        const drawbar_soil *s = axle ? sr : sf;
+        double b = axle ? t->b_r : t->b_f;
+        if (!(s->k_c / b + s->k_phi > 0.0))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "k_c", s->k_c,
+                                 "%s soil: k_c / b + k_phi = %g N m^-(n+2) must be "
+                                 "positive (the Bekker pressure-sinkage modulus "
+                                 "under the %s tyres, b = %g m)", axle ? "rear" : "front",
+                                 s->k_c / b + s->k_phi, axle ? "rear" : "front", b);
+    }
     /* the wheel model's own inputs (e.g. a cone index for the empirical
      * models) */
     wheel_spec w;
-    if (dbi_wheel_spec_init(&w, t, sf, sf, 0) || dbi_wheel_spec_init(&w, t, sr, sf, 1))
-        return DRAWBAR_EINVAL;
+    for (int axle = 0; axle < 2; axle++)
+        if (dbi_wheel_spec_init(&w, t, axle ? sr : sf, sf, axle))
+            return dbi_error_num(err, DRAWBAR_EINVAL, "CI", (axle ? sr : sf)->CI,
+                                 "the %s soil lacks an input of the %s tyre model "
+                                 "(a cone index CI > 0, or Schreiber features that "
+                                 "form a curve)", axle ? "rear" : "front",
+                                 drawbar_wheel_model_name((int)t->wheel_model));
     return DRAWBAR_OK;
 }
 
@@ -623,14 +639,17 @@ static int slip_solve(sysctx *c, double sigma, slip_sample *m, double *R, double
     return DRAWBAR_OK;
 }
 
-int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
+static int solve_slip_run(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr, double sigma,
                        const drawbar_point *guess, drawbar_point *out)
 {
-    if (!ws || !out || dbi_rig_check(t, sf, sr))
+    if (!ws || !out || dbi_rig_check(t, sf, sr, &ws->err))
         return DRAWBAR_EINVAL;
     if (!(sigma > s_f_min(t) && sigma <= 1.0))
-        return DRAWBAR_EINVAL;
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, is_2wd(t) ? "s_r" : "s_f", sigma,
+                             "%g is outside %g < s <= 1 (the driven slip; below "
+                             "the lower limit a wheel would turn backwards)",
+                             sigma, s_f_min(t));
     sysctx c;
     ctx_init(&c, ws, t, sf, sr);
     slip_sample m;
@@ -650,6 +669,17 @@ int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
     fill_point(&c, R, J, out);
     out->iterations = it;
     return DRAWBAR_OK;
+}
+
+int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
+                       const drawbar_soil *sf, const drawbar_soil *sr, double sigma,
+                       const drawbar_point *guess, drawbar_point *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = solve_slip_run(ws, t, sf, sr, sigma, guess, out);
+    return dbi_solver_end(ws, rc, "drawbar_solve_slip");
 }
 
 /* ---- traction limit --------------------------------------------------------- */
@@ -770,11 +800,11 @@ static int limit_point(sysctx *c, const slip_sample *best, drawbar_point *out, i
     return DRAWBAR_OK;
 }
 
-int drawbar_traction_limit(drawbar_solver *ws, const drawbar_tractor *t,
+static int traction_limit_run(drawbar_solver *ws, const drawbar_tractor *t,
                            const drawbar_soil *sf, const drawbar_soil *sr,
                            drawbar_point *out)
 {
-    if (!ws || !out || dbi_rig_check(t, sf, sr))
+    if (!ws || !out || dbi_rig_check(t, sf, sr, &ws->err))
         return DRAWBAR_EINVAL;
     sysctx c;
     ctx_init(&c, ws, t, sf, sr);
@@ -782,6 +812,17 @@ int drawbar_traction_limit(drawbar_solver *ws, const drawbar_tractor *t,
     int it = 0;
     int rc = limit_search(&c, &best, &it);
     return rc ? rc : limit_point(&c, &best, out, &it);
+}
+
+int drawbar_traction_limit(drawbar_solver *ws, const drawbar_tractor *t,
+                           const drawbar_soil *sf, const drawbar_soil *sr,
+                           drawbar_point *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = traction_limit_run(ws, t, sf, sr, out);
+    return dbi_solver_end(ws, rc, "drawbar_traction_limit");
 }
 
 /* ---- the robust path: bracketing on the driven slip -------------------------- */
@@ -856,12 +897,28 @@ static int solve_bracketed(sysctx *c, double F, drawbar_point *out)
 
 /* ---- the public solve ------------------------------------------------------- */
 
-int drawbar_solve(drawbar_solver *ws, const drawbar_tractor *t,
+/* The report for a pull drawbar_solve does not take: not finite, or
+ * |F| >= 10 W (no tyre on soil pulls ten times the load it carries: the
+ * net traction ratio F_DP/W of any soil stays well below 1). */
+static int pull_error(drawbar_error *err, const drawbar_tractor *t, double F)
+{
+    if (!isfinite(F))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "F_DP", F,
+                             "%g N is not a finite pull", F);
+    return dbi_error_num(err, DRAWBAR_EINVAL, "F_DP", F,
+                         "%g kN is beyond 10 times the tractor's weight "
+                         "(|F_DP| < 10 W = %g kN, W = %g kN): no soil carries "
+                         "such a pull, the traction limit is below W", F * 1e-3,
+                         10.0 * t->W * 1e-3, t->W * 1e-3);
+}
+
+static int solve_run(drawbar_solver *ws, const drawbar_tractor *t,
                   const drawbar_soil *sf, const drawbar_soil *sr, double F,
                   const drawbar_point *guess, drawbar_point *out)
 {
-    if (!ws || !out || dbi_rig_check(t, sf, sr) || !isfinite(F) || !(fabs(F) < 10.0 * t->W))
-        return DRAWBAR_EINVAL;
+    int rc0 = out ? dbi_rig_check(t, sf, sr, &ws->err) : DRAWBAR_EINVAL;
+    if (rc0 || !isfinite(F) || !(fabs(F) < 10.0 * t->W))
+        return rc0 ? rc0 : pull_error(&ws->err, t, F);
     sysctx c;
     ctx_init(&c, ws, t, sf, sr);
     c.F = F;
@@ -908,6 +965,26 @@ int drawbar_solve(drawbar_solver *ws, const drawbar_tractor *t,
     if (rc == DRAWBAR_OK || rc == DRAWBAR_ENOEQUIL)
         out->iterations += it;
     return rc;
+}
+
+int drawbar_solve(drawbar_solver *ws, const drawbar_tractor *t,
+                  const drawbar_soil *sf, const drawbar_soil *sr, double F,
+                  const drawbar_point *guess, drawbar_point *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = solve_run(ws, t, sf, sr, F, guess, out);
+    if (rc == DRAWBAR_ENOEQUIL)
+        dbi_error_num(&ws->err, rc, "F_DP", F, "%g kN is above the traction "
+                      "limit %g kN (F_DP/W = %.3f) of this tractor on this soil: "
+                      "the largest pull up to full slip", F * 1e-3,
+                      out->F_DP * 1e-3, out->F_DP_over_W);
+    else if (rc == DRAWBAR_ENOCONV && ws->err.status != rc)
+        dbi_error_num(&ws->err, rc, "F_DP", F, "%g kN: no verified equilibrium "
+                      "(the residuals did not fall below tol = %g)", F * 1e-3,
+                      ws->opts.tol);
+    return dbi_solver_end(ws, rc, "drawbar_solve");
 }
 
 int dbi_eq_unknowns(const drawbar_tractor *t)

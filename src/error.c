@@ -78,3 +78,61 @@ int dbi_error_set(drawbar_error *err, int status, const char *file, int line,
     va_end(ap);
     return status;
 }
+
+int dbi_error_num(drawbar_error *err, int status, const char *key,
+                  double value, const char *fmt, ...)
+{
+    char v[64];
+    va_list ap;
+    if (err == NULL)
+        return status;
+    (void)snprintf(v, sizeof v, "%.15g", value);
+    va_start(ap, fmt);
+    status = dbi_error_vset(err, status, NULL, 0, key, v, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+int dbi_error_prefix(drawbar_error *err, int status, const char *fmt, ...)
+{
+    char all[2 * DRAWBAR_ERROR_MESSAGE_MAX];
+    va_list ap;
+    size_t n;
+    if (err == NULL)
+        return status;
+    va_start(ap, fmt);
+    (void)vsnprintf(all, DRAWBAR_ERROR_MESSAGE_MAX, fmt, ap);
+    va_end(ap);
+    n = strlen(all);
+    memcpy(all + n, err->message, strlen(err->message) + 1);
+    dbi_copy_text(err->message, sizeof err->message, all);
+    err->status = status;
+    return status;
+}
+
+const drawbar_error *drawbar_solver_error(const drawbar_solver *solver)
+{
+    return solver ? &solver->err : NULL;
+}
+
+void dbi_solver_begin(struct drawbar_solver *ws)
+{
+    ws->err.status = DRAWBAR_OK;
+    ws->err.file[0] = ws->err.key[0] = ws->err.value[0] = '\0';
+    ws->err.message[0] = '\0';
+    ws->err.line = 0;
+}
+
+int dbi_solver_end(struct drawbar_solver *ws, int status, const char *call)
+{
+    if (status == DRAWBAR_OK) {
+        dbi_solver_begin(ws);
+        return status;
+    }
+    /* keep the report of the failure that caused this one (filled by the
+     * failing path itself or by an inner call with the same status) */
+    if (ws->err.status != status)
+        dbi_error_set(&ws->err, status, NULL, 0, NULL, NULL, "%s: %s", call,
+                      drawbar_strerror(status));
+    return status;
+}

@@ -18,13 +18,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "drawbar.h"
+#include "internal.h"
 
-#define MSG(...)                                                           \
-    do {                                                                   \
-        if (msg && msglen)                                                 \
-            snprintf(msg, msglen, __VA_ARGS__);                            \
-    } while (0)
 
 /* ---- implement ------------------------------------------------------- */
 
@@ -43,41 +38,35 @@ int drawbar_implement_from_d497(double F_i, double A, double B, double C,
     x.C = 1296.0 * C;
     x.width = width_m;
     x.depth = depth_m;
-    if (drawbar_implement_check(&x, NULL, 0) != DRAWBAR_OK)
+    if (drawbar_implement_check(&x, NULL) != DRAWBAR_OK)
         return DRAWBAR_EINVAL;
     *imp = x;
     return DRAWBAR_OK;
 }
 
-int drawbar_implement_check(const drawbar_implement *imp, char *msg,
-                            size_t msglen)
+int drawbar_implement_check(const drawbar_implement *imp, drawbar_error *err)
 {
-    if (!imp) {
-        MSG("implement: missing");
-        return DRAWBAR_EINVAL;
-    }
-    if (!isfinite(imp->F_i) || !(imp->F_i > 0.0) || !(imp->F_i <= 10.0)) {
-        MSG("F_i: %.6g must be a soil texture factor above 0 and at most 10",
-            imp->F_i);
-        return DRAWBAR_EINVAL;
-    }
-    if (!isfinite(imp->A) || !(imp->A > 0.0)) {
-        MSG("A: %.6g must be positive", imp->A);
-        return DRAWBAR_EINVAL;
-    }
-    if (!isfinite(imp->B) || imp->B < 0.0 || !isfinite(imp->C) || imp->C < 0.0) {
-        MSG("B, C: %.6g, %.6g must not be negative (the draft must not fall "
-            "with speed)", imp->B, imp->C);
-        return DRAWBAR_EINVAL;
-    }
-    if (!isfinite(imp->width) || !(imp->width > 0.0) || !(imp->width < 100.0)) {
-        MSG("width: %.6g m must be above 0 and below 100 m", imp->width);
-        return DRAWBAR_EINVAL;
-    }
-    if (!isfinite(imp->depth) || !(imp->depth > 0.0) || !(imp->depth < 2.0)) {
-        MSG("depth: %.6g m must be above 0 and below 2 m", imp->depth);
-        return DRAWBAR_EINVAL;
-    }
+    if (!imp)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "implement", NULL,
+                             "no implement given (NULL pointer)");
+    if (!isfinite(imp->F_i) || !(imp->F_i > 0.0) || !(imp->F_i <= 10.0))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "F_i", imp->F_i,
+                             "%.6g must be a soil texture factor above 0 and at "
+                             "most 10", imp->F_i);
+    if (!isfinite(imp->A) || !(imp->A > 0.0))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "A", imp->A,
+                             "%.6g must be positive (the draft at zero speed)", imp->A);
+    if (!isfinite(imp->B) || imp->B < 0.0 || !isfinite(imp->C) || imp->C < 0.0)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "B, C",
+                             !isfinite(imp->B) || imp->B < 0.0 ? imp->B : imp->C,
+                             "%.6g, %.6g must not be negative (the draft must not "
+                             "fall with speed)", imp->B, imp->C);
+    if (!isfinite(imp->width) || !(imp->width > 0.0) || !(imp->width < 100.0))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "width", imp->width,
+                             "%.6g m must be above 0 and below 100 m", imp->width);
+    if (!isfinite(imp->depth) || !(imp->depth > 0.0) || !(imp->depth < 2.0))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "depth", imp->depth,
+                             "%.6g m must be above 0 and below 2 m", imp->depth);
     return DRAWBAR_OK;
 }
 
@@ -309,22 +298,26 @@ static int v_engine(loop_ctx *c, double F, double *v, int *limit,
     return DRAWBAR_OK;
 }
 
-int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
+static int field_solve_run(drawbar_solver *solver, const drawbar_tractor *t,
                         const drawbar_soil *soil_front,
                         const drawbar_soil *soil_rear, const drawbar_engine *e,
                         const drawbar_gearbox *g, int gear,
                         const drawbar_field_spec *spec,
                         drawbar_field_point *out)
 {
-    if (!solver || !t || !soil_front || !soil_rear || !e || !g || !spec || !out
-        || gear < 0 || gear >= g->ngears)
-        return DRAWBAR_EINVAL;
-    if (drawbar_engine_check(e, NULL, 0) != DRAWBAR_OK
-        || drawbar_gearbox_check(g, NULL, NULL, 0) != DRAWBAR_OK)
-        return DRAWBAR_EINVAL;
-    if (spec->implement
-        && drawbar_implement_check(spec->implement, NULL, 0) != DRAWBAR_OK)
-        return DRAWBAR_EINVAL;
+    drawbar_error *err = &solver->err;
+    if (!t || !soil_front || !soil_rear || !e || !g || !spec || !out)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "a NULL "
+                             "argument (tractor, soils, engine, gearbox, spec, out)");
+    if (drawbar_engine_check(e, err) != DRAWBAR_OK)
+        return dbi_error_prefix(err, DRAWBAR_EINVAL, "engine: ");
+    if (drawbar_gearbox_check(g, NULL, err) != DRAWBAR_OK)
+        return dbi_error_prefix(err, DRAWBAR_EINVAL, "gearbox: ");
+    if (gear < 0 || gear >= g->ngears)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "gear", gear, "%d is not a gear "
+                             "index of the gearbox: allowed 0 .. %d", gear, g->ngears - 1);
+    if (spec->implement && drawbar_implement_check(spec->implement, err) != DRAWBAR_OK)
+        return dbi_error_prefix(err, DRAWBAR_EINVAL, "implement: ");
     memset(out, 0, sizeof *out);
     loop_ctx c;
     memset(&c, 0, sizeof c);
@@ -343,7 +336,8 @@ int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
                                                              spec->v)
                                    : spec->F_DP;
         if (!isfinite(F))
-            return DRAWBAR_EINVAL;
+            return dbi_error_num(err, DRAWBAR_EINVAL, "F_DP", F, "%g N is not a "
+                                 "finite pull", F);
         rc = v_engine(&c, F, &v, &lim, out);
         out->gear = gear;
         out->tau = c.tau;
@@ -454,9 +448,23 @@ int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
     return DRAWBAR_OK;
 }
 
+int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
+                        const drawbar_soil *soil_front,
+                        const drawbar_soil *soil_rear, const drawbar_engine *e,
+                        const drawbar_gearbox *g, int gear,
+                        const drawbar_field_spec *spec,
+                        drawbar_field_point *out)
+{
+    if (!solver)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(solver);
+    int rc = field_solve_run(solver, t, soil_front, soil_rear, e, g, gear, spec, out);
+    return dbi_solver_end(solver, rc, "drawbar_field_solve");
+}
+
 /* ---- every gear ----------------------------------------------------------------- */
 
-int drawbar_field_gears(drawbar_solver *solver, const drawbar_tractor *t,
+static int field_gears_run(drawbar_solver *solver, const drawbar_tractor *t,
                         const drawbar_soil *soil_front,
                         const drawbar_soil *soil_rear, const drawbar_engine *e,
                         const drawbar_gearbox *g,
@@ -515,4 +523,18 @@ int drawbar_field_gears(drawbar_solver *solver, const drawbar_tractor *t,
                 *best = k;
     }
     return *best >= 0 ? DRAWBAR_OK : DRAWBAR_ERANGE;
+}
+
+int drawbar_field_gears(drawbar_solver *solver, const drawbar_tractor *t,
+                        const drawbar_soil *soil_front,
+                        const drawbar_soil *soil_rear, const drawbar_engine *e,
+                        const drawbar_gearbox *g,
+                        const drawbar_field_spec *spec, int objective,
+                        drawbar_field_point *out, int *best)
+{
+    if (!solver)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(solver);
+    int rc = field_gears_run(solver, t, soil_front, soil_rear, e, g, spec, objective, out, best);
+    return dbi_solver_end(solver, rc, "drawbar_field_gears");
 }

@@ -18,6 +18,7 @@ struct drawbar_solver {
     double t[DRAWBAR_QUAD_MAX];   /* plain Gauss-Legendre nodes on (0, 1)    */
     double w[DRAWBAR_QUAD_MAX];   /* plain Gauss-Legendre weights on (0, 1)  */
     unsigned long long evals;     /* integrand evaluations (one per node)    */
+    drawbar_error err;            /* report of the last call (drawbar_solver_error) */
 };
 
 /* ---- error.c ---------------------------------------------------------- */
@@ -34,6 +35,26 @@ int dbi_error_set(drawbar_error *err, int status, const char *file, int line,
 int dbi_error_vset(drawbar_error *err, int status, const char *file, int line,
                    const char *key, const char *value, const char *fmt,
                    va_list ap) __attribute__((format(printf, 7, 0)));
+
+/* dbi_error_set without file and line, the value given as a number
+ * (written "%.15g" into err->value). */
+int dbi_error_num(drawbar_error *err, int status, const char *key,
+                  double value, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+
+/* Put the formatted text in front of err->message (key and value kept) and
+ * set err->status = status, e.g. "front soil: " before a soil check's
+ * message.  Returns status; err may be NULL. */
+int dbi_error_prefix(drawbar_error *err, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* The report of a public call taking a solver: dbi_solver_begin clears
+ * ws->err at its start; dbi_solver_end(ws, status, call) at its end clears
+ * it on success and, on failure, keeps a report of the same status filled
+ * by the failing path, else writes "CALL: drawbar_strerror(status)".
+ * Returns status. */
+void dbi_solver_begin(struct drawbar_solver *ws);
+int dbi_solver_end(struct drawbar_solver *ws, int status, const char *call);
 
 /* Copy src into dst of size n, cut at a UTF-8 character boundary. */
 void dbi_copy_text(char *dst, size_t n, const char *src);
@@ -74,7 +95,7 @@ void dbi_wheel_evaluate(struct drawbar_solver *ws, double r, double b,
  * evaluation is a switch on the model and then the same dbi_wheel_evaluate.
  */
 typedef struct {
-    int model;          /* enum drawbar_wheel_model                          */
+    enum drawbar_wheel_model model;
     const drawbar_soil *soil;
     double r, b;        /* kinematic rolling radius and contact width, m     */
     /* Wong-Reece, flexible tyre (tyre_flexible.c): */
@@ -149,7 +170,7 @@ typedef struct {
 
 /* Check a tractor and its soils for drawbar_solve & co. */
 int dbi_rig_check(const drawbar_tractor *t, const drawbar_soil *sf,
-              const drawbar_soil *sr);
+              const drawbar_soil *sr, drawbar_error *err);
 
 /* Number of unknowns of (2.31) for the tractor's drive mode: 3 (MFWD:
  * s_f, theta_1f, theta_1r) or 4 (2WD: and s_r). */

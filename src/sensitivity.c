@@ -61,20 +61,23 @@ static int eff_at(drawbar_solver *ws, const drawbar_tractor *t, const drawbar_so
     return DRAWBAR_OK;
 }
 
-int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
+static int gradient_run(drawbar_solver *ws, const drawbar_tractor *t,
                      const drawbar_soil *sf, const drawbar_soil *sr,
                      const drawbar_point *p, int np, const char *const *names,
                      double *d_eta)
 {
-    if (!ws || !p || !d_eta || np < 0 || (np > 0 && !names) || dbi_rig_check(t, sf, sr))
+    if (!p || !d_eta || np < 0 || (np > 0 && !names) || dbi_rig_check(t, sf, sr, &ws->err))
         return DRAWBAR_EINVAL;
     double F = p->F_DP;
-    if (!(F != 0.0) || !isfinite(F))
-        return DRAWBAR_EINVAL; /* eta_S is undefined at zero pull */
+    if (!(F != 0.0) || !isfinite(F)) /* eta_S is undefined at zero pull */
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, "F_DP", F, "%g N: the "
+                             "gradient needs a non-zero pull (eta_S = 0/0 at "
+                             "zero pull)", F);
     for (int i = 0; i < np; i++) {
         double v;
         if (!names[i] || drawbar_tractor_get(t, names[i], &v))
-            return DRAWBAR_EINVAL;
+            return dbi_error_set(&ws->err, DRAWBAR_EINVAL, NULL, 0, names[i],
+                                 names[i], "not a tractor parameter");
     }
     int nu = dbi_eq_unknowns(t);
     /* the load coordinates: entry angles, or wheel loads (empirical) */
@@ -220,4 +223,16 @@ int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
         }
     }
     return DRAWBAR_OK;
+}
+
+int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
+                     const drawbar_soil *sf, const drawbar_soil *sr,
+                     const drawbar_point *p, int np, const char *const *names,
+                     double *d_eta)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = gradient_run(ws, t, sf, sr, p, np, names, d_eta);
+    return dbi_solver_end(ws, rc, "drawbar_gradient");
 }

@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "drawbar.h"
+#include "internal.h"
 
 /* The parameter table.  Ranges are physical, deliberately wide enough to
  * hold every published soil: k_c may be negative (some sands are fitted
@@ -113,21 +113,17 @@ static int in_range(const drawbar_param *p, double value)
     return 1;
 }
 
-/* "field: <value> is out of range: allowed (0, 2.5] <unit>" into msg. */
-static void range_message(const drawbar_param *p, double value, char *msg,
-                          size_t msglen)
+/* "field: <value> is out of range: allowed (0, 2.5] <unit> (what it is)"
+ * into err (key: the field, value: its value). */
+static int range_error(const drawbar_param *p, double value, drawbar_error *err)
 {
-    if (!msg || msglen == 0)
-        return;
     const char *unit = strcmp(p->unit, "-") == 0 ? "" : p->unit;
-    if (!isfinite(value))
-        snprintf(msg, msglen, "%s: %g is not a finite number: allowed %c%g, %g%c%s%s",
-                 p->name, value, p->min_open ? '(' : '[', p->min, p->max,
-                 p->max_open ? ')' : ']', *unit ? " " : "", unit);
-    else
-        snprintf(msg, msglen, "%s: %g is out of range: allowed %c%g, %g%c%s%s",
-                 p->name, value, p->min_open ? '(' : '[', p->min, p->max,
-                 p->max_open ? ')' : ']', *unit ? " " : "", unit);
+    return dbi_error_num(err, DRAWBAR_EINVAL, p->name, value,
+                         "%g is %s: allowed %c%g, %g%c%s%s (%s)", value,
+                         isfinite(value) ? "out of range" : "not a finite number",
+                         p->min_open ? '(' : '[', p->min, p->max,
+                         p->max_open ? ')' : ']', *unit ? " " : "", unit,
+                         p->description);
 }
 
 int drawbar_soil_set(drawbar_soil *soil, const char *name, double value)
@@ -150,32 +146,23 @@ int drawbar_soil_get(const drawbar_soil *soil, const char *name, double *value)
     return DRAWBAR_OK;
 }
 
-int drawbar_soil_check(const drawbar_soil *soil, char *msg, size_t msglen)
+int drawbar_soil_check(const drawbar_soil *soil, drawbar_error *err)
 {
-    if (msg && msglen)
-        msg[0] = '\0';
-    if (!soil) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "soil: missing (NULL pointer)");
-        return DRAWBAR_EINVAL;
-    }
+    if (!soil)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "soil", NULL,
+                             "no soil given (NULL pointer)");
     for (size_t i = 0; i < N_SOIL_PARAMS; i++) {
         double v = soil_value(soil, i);
-        if (!in_range(&soil_params[i], v)) {
-            range_message(&soil_params[i], v, msg, msglen);
-            return DRAWBAR_EINVAL;
-        }
+        if (!in_range(&soil_params[i], v))
+            return range_error(&soil_params[i], v, err);
     }
     /* theta_m = (c_1 + c_2 |s|) theta_1 must stay below theta_1 up to full
      * slip |s| = 1, (2.18). */
-    if (!(soil->c_1 + soil->c_2 < 1.0)) {
-        if (msg && msglen)
-            snprintf(msg, msglen,
-                     "c_2: c_1 + c_2 = %g + %g = %g: must be below 1 so that "
-                     "theta_m < theta_1 up to full slip (2.18)",
-                     soil->c_1, soil->c_2, soil->c_1 + soil->c_2);
-        return DRAWBAR_EINVAL;
-    }
+    if (!(soil->c_1 + soil->c_2 < 1.0))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "c_2", soil->c_2,
+                             "c_1 + c_2 = %g + %g = %g: must be below 1 so that "
+                             "theta_m < theta_1 up to full slip (2.18)",
+                             soil->c_1, soil->c_2, soil->c_1 + soil->c_2);
     return DRAWBAR_OK;
 }
 

@@ -24,24 +24,31 @@ void drawbar_options_default(drawbar_options *opts)
     opts->method = DRAWBAR_METHOD_NEWTON;
 }
 
-int drawbar_options_check(const drawbar_options *o, char *msg, size_t len)
+int drawbar_options_check(const drawbar_options *o, drawbar_error *err)
 {
-    const char *err = NULL;
+    if (!o)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "options", NULL,
+                             "no solver options given (NULL pointer)");
     if (o->quad_nodes < 2 || o->quad_nodes > DRAWBAR_QUAD_MAX)
-        err = "quad_nodes: must be between 2 and 256";
-    else if (o->quad_power < 1 || o->quad_power > 8)
-        err = "quad_power: must be between 1 and 8";
-    else if (!(o->tol >= 1e-15 && o->tol <= 1e-3))
-        err = "tol: must be between 1e-15 and 1e-3";
-    else if (o->max_iter < 1 || o->max_iter > 10000)
-        err = "max_iter: must be between 1 and 10000";
-    else if (o->method != DRAWBAR_METHOD_NEWTON && o->method != DRAWBAR_METHOD_HYBRJ)
-        err = "method: must be DRAWBAR_METHOD_NEWTON or DRAWBAR_METHOD_HYBRJ";
-    if (!err)
-        return DRAWBAR_OK;
-    if (msg && len)
-        snprintf(msg, len, "%s", err);
-    return DRAWBAR_EINVAL;
+        return dbi_error_num(err, DRAWBAR_EINVAL, "quad_nodes", o->quad_nodes,
+                             "%d: must be between 2 and 256 (Gauss-Legendre "
+                             "nodes per piece of the contact arc)", o->quad_nodes);
+    if (o->quad_power < 1 || o->quad_power > 8)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "quad_power", o->quad_power,
+                             "%d: must be between 1 and 8 (the end-point "
+                             "substitution exponent)", o->quad_power);
+    if (!(o->tol >= 1e-15 && o->tol <= 1e-3))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "tol", o->tol,
+                             "%g: must be between 1e-15 and 1e-3 (the scaled "
+                             "residual tolerance)", o->tol);
+    if (o->max_iter < 1 || o->max_iter > 10000)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "max_iter", o->max_iter,
+                             "%d: must be between 1 and 10000", o->max_iter);
+    if ((int)o->method != DRAWBAR_METHOD_NEWTON && (int)o->method != DRAWBAR_METHOD_HYBRJ)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "method", (int)o->method,
+                             "%d: must be DRAWBAR_METHOD_NEWTON or "
+                             "DRAWBAR_METHOD_HYBRJ", (int)o->method);
+    return DRAWBAR_OK;
 }
 
 /*
@@ -83,10 +90,10 @@ int dbi_solver_init(struct drawbar_solver *ws, const drawbar_options *opts)
         drawbar_options_default(&def);
         opts = &def;
     }
-    int rc = drawbar_options_check(opts, NULL, 0);
+    int rc = drawbar_options_check(opts, NULL);
     if (rc)
         return rc;
-    memset(ws, 0, sizeof *ws);
+    memset(ws, 0, sizeof *ws); /* also the report: status DRAWBAR_OK */
     ws->opts = *opts;
     ws->nq = opts->quad_nodes;
     dbi_quad_gauss_legendre01(ws->nq, ws->t, ws->w);

@@ -77,16 +77,6 @@ static int value_in_range(const drawbar_param *p, double v)
     return 1;
 }
 
-static void set_msg(char *msg, size_t len, const char *text, const char *a)
-{
-    if (msg && len) {
-        if (a)
-            snprintf(msg, len, text, a);
-        else
-            snprintf(msg, len, "%s", text);
-    }
-}
-
 size_t drawbar_study_size(const drawbar_study_spec *spec)
 {
     if (!spec || spec->nparams < 1 || spec->nparams > DRAWBAR_STUDY_MAX_PARAMS)
@@ -103,101 +93,78 @@ size_t drawbar_study_size(const drawbar_study_spec *spec)
     return n;
 }
 
-int drawbar_study_check(const drawbar_study_spec *spec, char *msg, size_t msglen)
+#define EV(key, value, ...) dbi_error_num(err, DRAWBAR_EINVAL, key, value, __VA_ARGS__)
+#define ES(key, ...) dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, key, NULL, __VA_ARGS__)
+
+/* The checks of varied parameter k of drawbar_study_check. */
+static int study_param_check(const drawbar_study_spec *spec, int k,
+                             drawbar_error *err)
 {
-    char sub[400];
-    if (msg && msglen)
-        msg[0] = '\0';
-    if (!spec) {
-        set_msg(msg, msglen, "study: missing (NULL pointer)", NULL);
-        return DRAWBAR_EINVAL;
-    }
-    if (drawbar_tractor_check(&spec->tractor, sub, sizeof sub) != DRAWBAR_OK) {
-        set_msg(msg, msglen, "tractor: %s", sub);
-        return DRAWBAR_EINVAL;
-    }
-    if (drawbar_soil_check(&spec->soil_front, sub, sizeof sub) != DRAWBAR_OK) {
-        set_msg(msg, msglen, "front soil: %s", sub);
-        return DRAWBAR_EINVAL;
-    }
-    if (drawbar_soil_check(&spec->soil_rear, sub, sizeof sub) != DRAWBAR_OK) {
-        set_msg(msg, msglen, "rear soil: %s", sub);
-        return DRAWBAR_EINVAL;
-    }
-    if (drawbar_options_check(&spec->options, sub, sizeof sub) != DRAWBAR_OK) {
-        set_msg(msg, msglen, "solver options: %s", sub);
-        return DRAWBAR_EINVAL;
-    }
-    if (!spec->pull_sweet && !(isfinite(spec->F_DP) && spec->F_DP > 0.0)) {
-        set_msg(msg, msglen, "pull: must be a positive force (the efficiencies "
-                "are undefined at zero pull)", NULL);
-        return DRAWBAR_EINVAL;
-    }
-    if (spec->nparams < 1 || spec->nparams > DRAWBAR_STUDY_MAX_PARAMS) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "parameters: vary 1 to %d parameters",
-                     DRAWBAR_STUDY_MAX_PARAMS);
-        return DRAWBAR_EINVAL;
-    }
-    if (spec->gradient < DRAWBAR_GRADIENT_IMPLICIT
-        || spec->gradient > DRAWBAR_GRADIENT_NONE) {
-        set_msg(msg, msglen, "gradient: unknown method", NULL);
-        return DRAWBAR_EINVAL;
-    }
-    if (spec->gradient == DRAWBAR_GRADIENT_CENTRAL
-        && !(spec->delta > 0.0 && spec->delta <= 0.1)) {
-        set_msg(msg, msglen, "delta: the central-difference step must be in "
-                "(0, 0.1] (scaled units)", NULL);
-        return DRAWBAR_EINVAL;
-    }
-    if (spec->threads < 0) {
-        set_msg(msg, msglen, "threads: must be 0 (default) or positive", NULL);
-        return DRAWBAR_EINVAL;
-    }
-    for (int k = 0; k < spec->nparams; k++) {
-        const drawbar_study_param *sp = &spec->params[k];
-        const char *name = sp->name;
-        if (memchr(name, '\0', sizeof sp->name) == NULL) {
-            set_msg(msg, msglen, "parameters: name too long", NULL);
-            return DRAWBAR_EINVAL;
-        }
-        const drawbar_param *p = find_param(name);
-        if (!p) {
-            set_msg(msg, msglen, "%s: not a tractor parameter", name);
-            return DRAWBAR_EUNKNOWN;
-        }
-        for (int j = 0; j < k; j++) {
-            if (strcmp(spec->params[j].name, name) == 0) {
-                set_msg(msg, msglen, "%s: varied twice", name);
-                return DRAWBAR_EINVAL;
-            }
-        }
-        if (sp->levels < 2 || sp->levels > DRAWBAR_STUDY_MAX_LEVELS) {
-            if (msg && msglen)
-                snprintf(msg, msglen, "%s: the number of levels must be 2 to %d",
-                         name, DRAWBAR_STUDY_MAX_LEVELS);
-            return DRAWBAR_EINVAL;
-        }
-        if (!(sp->max > sp->min)) {
-            set_msg(msg, msglen, "%s: the range must have max > min", name);
-            return DRAWBAR_EINVAL;
-        }
-        if (!value_in_range(p, sp->min) || !value_in_range(p, sp->max)) {
-            if (msg && msglen)
-                snprintf(msg, msglen, "%s: range %.6g .. %.6g %s is outside "
-                         "the parameter's range %s%.6g .. %.6g%s", name,
-                         sp->min, sp->max, strcmp(p->unit, "-") ? p->unit : "",
-                         p->min_open ? "(" : "[", p->min, p->max,
-                         p->max_open ? ")" : "]");
-            return DRAWBAR_EINVAL;
-        }
-    }
-    if (drawbar_study_size(spec) == 0) {
-        set_msg(msg, msglen, "parameters: too many configurations", NULL);
-        return DRAWBAR_EINVAL;
-    }
+    const drawbar_study_param *sp = &spec->params[k];
+    const char *name = sp->name;
+    if (memchr(name, '\0', sizeof sp->name) == NULL)
+        return ES("parameters", "name too long (at most %d bytes)",
+                  (int)sizeof sp->name - 1);
+    const drawbar_param *p = find_param(name);
+    if (!p)
+        return dbi_error_set(err, DRAWBAR_EUNKNOWN, NULL, 0, name, name,
+                             "not a tractor parameter");
+    for (int j = 0; j < k; j++)
+        if (strcmp(spec->params[j].name, name) == 0)
+            return ES(name, "varied twice");
+    if (sp->levels < 2 || sp->levels > DRAWBAR_STUDY_MAX_LEVELS)
+        return EV(name, sp->levels, "the number of levels must be 2 to %d (%d given)",
+                  DRAWBAR_STUDY_MAX_LEVELS, sp->levels);
+    if (!(sp->max > sp->min))
+        return EV(name, sp->max, "the range must have max > min (%.6g .. %.6g given)",
+                  sp->min, sp->max);
+    if (!value_in_range(p, sp->min) || !value_in_range(p, sp->max))
+        return EV(name, value_in_range(p, sp->min) ? sp->max : sp->min,
+                  "range %.6g .. %.6g %s is outside the parameter's range "
+                  "%s%.6g .. %.6g%s (%s)", sp->min, sp->max,
+                  strcmp(p->unit, "-") ? p->unit : "", p->min_open ? "(" : "[",
+                  p->min, p->max, p->max_open ? ")" : "]", p->description);
     return DRAWBAR_OK;
 }
+
+int drawbar_study_check(const drawbar_study_spec *spec, drawbar_error *err)
+{
+    int rc;
+    if (!spec)
+        return ES("study", "no study given (NULL pointer)");
+    if ((rc = drawbar_tractor_check(&spec->tractor, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "tractor: ");
+    if ((rc = drawbar_soil_check(&spec->soil_front, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "front soil: ");
+    if ((rc = drawbar_soil_check(&spec->soil_rear, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "rear soil: ");
+    if ((rc = drawbar_options_check(&spec->options, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "solver options: ");
+    if (!spec->pull_sweet && !(isfinite(spec->F_DP) && spec->F_DP > 0.0))
+        return EV("pull", spec->F_DP, "must be a positive force (the "
+                  "efficiencies are undefined at zero pull)");
+    if (spec->nparams < 1 || spec->nparams > DRAWBAR_STUDY_MAX_PARAMS)
+        return EV("parameters", spec->nparams, "vary 1 to %d parameters",
+                  DRAWBAR_STUDY_MAX_PARAMS);
+    if ((int)spec->gradient < DRAWBAR_GRADIENT_IMPLICIT
+        || (int)spec->gradient > DRAWBAR_GRADIENT_NONE)
+        return EV("gradient", (int)spec->gradient, "unknown method");
+    if (spec->gradient == DRAWBAR_GRADIENT_CENTRAL
+        && !(spec->delta > 0.0 && spec->delta <= 0.1))
+        return EV("delta", spec->delta, "the central-difference step must be "
+                  "in (0, 0.1] (scaled units)");
+    if (spec->threads < 0)
+        return EV("threads", spec->threads, "must be 0 (default) or positive");
+    for (int k = 0; k < spec->nparams; k++)
+        if ((rc = study_param_check(spec, k, err)) != DRAWBAR_OK)
+            return rc;
+    if (drawbar_study_size(spec) == 0)
+        return ES("parameters", "too many configurations");
+    return DRAWBAR_OK;
+}
+
+#undef EV
+#undef ES
 
 double drawbar_study_level(const drawbar_study_param *p, int j)
 {
@@ -253,7 +220,7 @@ int drawbar_study_config(const drawbar_study_spec *spec, size_t index,
     int rc = tractor_from_values(spec, v, t);
     if (rc)
         return rc;
-    return drawbar_tractor_check(t, NULL, 0);
+    return drawbar_tractor_check(t, NULL);
 }
 
 /* ---- result ------------------------------------------------------------- */
@@ -291,7 +258,7 @@ static int solve_config(drawbar_solver *ws, const drawbar_study_spec *spec,
     drawbar_point *p = &res->points[i];
     int rc = tractor_from_values(spec, x, &t);
     if (rc == DRAWBAR_OK)
-        rc = drawbar_tractor_check(&t, NULL, 0);
+        rc = drawbar_tractor_check(&t, NULL);
     if (rc != DRAWBAR_OK) {
         memset(p, 0, sizeof *p);
         return res->status[i] = DRAWBAR_EINVAL;
@@ -354,7 +321,7 @@ static int gradient_config(drawbar_solver *ws, const drawbar_study_spec *spec,
             xs[k] = x[k] + (side ? -h : h);
             rc = tractor_from_values(spec, xs, &ts);
             if (rc == DRAWBAR_OK)
-                rc = drawbar_tractor_check(&ts, NULL, 0);
+                rc = drawbar_tractor_check(&ts, NULL);
             if (rc == DRAWBAR_OK)
                 rc = drawbar_solve(ws, &ts, &spec->soil_front, &spec->soil_rear,
                                    p->F_DP, p, &q[side]);
@@ -428,13 +395,18 @@ static void report_progress(const drawbar_study_spec *spec, size_t *done_shared,
     spec->progress(spec->progress_user, done, total);
 }
 
-int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res)
+int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res,
+                      drawbar_error *err)
 {
     if (!res)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
+                             "no result given (NULL pointer)");
+    drawbar_study_result_free(res); /* the ownership rule of drawbar.h */
+    if (drawbar_study_check(spec, err) != DRAWBAR_OK) {
+        if (err)
+            err->status = DRAWBAR_EINVAL; /* an unknown name too */
         return DRAWBAR_EINVAL;
-    memset(res, 0, sizeof *res);
-    if (drawbar_study_check(spec, NULL, 0) != DRAWBAR_OK)
-        return DRAWBAR_EINVAL;
+    }
     size_t n = drawbar_study_size(spec);
     int np = spec->nparams;
     if (n == 0 || np < 1)
@@ -471,7 +443,9 @@ int drawbar_study_run(const drawbar_study_spec *spec, drawbar_study_result *res)
         free(ws);
         free(solves);
         drawbar_study_result_free(res);
-        return DRAWBAR_ENOMEM;
+        return dbi_error_set(err, DRAWBAR_ENOMEM, NULL, 0, NULL, NULL,
+                             "out of memory for the results of %zu "
+                             "configurations", n);
     }
 
     /* Strides of the row-major configuration index (last parameter
@@ -819,7 +793,7 @@ static double opt_eval(opt1d *o, double x, drawbar_point *p)
     drawbar_tractor t = o->t;
     int rc = drawbar_tractor_set(&t, o->name, x);
     if (rc == DRAWBAR_OK)
-        rc = drawbar_tractor_check(&t, NULL, 0);
+        rc = drawbar_tractor_check(&t, NULL);
     if (rc == DRAWBAR_OK) {
         if (o->sweet)
             rc = drawbar_sweet_spot(o->ws, &t, o->sf, o->sr, p);
@@ -836,19 +810,29 @@ static double opt_eval(opt1d *o, double x, drawbar_point *p)
     return p->eta_T;
 }
 
-int drawbar_maximise_eta(drawbar_solver *ws, const drawbar_tractor *t,
+static int maximise_eta_run(drawbar_solver *ws, const drawbar_tractor *t,
                          const drawbar_soil *sf, const drawbar_soil *sr,
                          double F_DP, int pull_sweet, const char *name,
                          double lo, double hi, double *x_opt,
                          drawbar_point *best)
 {
     enum { NSCAN = 41 };
+    if (dbi_rig_check(t, sf, sr, &ws->err) != DRAWBAR_OK)
+        return DRAWBAR_EINVAL;
+    if (!pull_sweet && !(F_DP > 0.0))
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, "F_DP", F_DP, "%g N: "
+                             "maximising eta_T needs a positive pull", F_DP);
+    if (!(hi > lo) || !isfinite(lo) || !isfinite(hi))
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, name ? name : "interval",
+                             lo, "the interval %g .. %g must be finite with "
+                             "lo < hi", lo, hi);
     if (!ws || !t || !sf || !sr || !name || !x_opt || !(hi > lo)
         || !isfinite(lo) || !isfinite(hi) || (!pull_sweet && !(F_DP > 0.0)))
         return DRAWBAR_EINVAL;
     const drawbar_param *p = find_param(name);
     if (!p)
-        return DRAWBAR_EINVAL;
+        return dbi_error_set(&ws->err, DRAWBAR_EINVAL, NULL, 0, name, name,
+                             "not a tractor parameter");
     opt1d o;
     memset(&o, 0, sizeof o);
     o.ws = ws;
@@ -908,6 +892,19 @@ int drawbar_maximise_eta(drawbar_solver *ws, const drawbar_tractor *t,
     return DRAWBAR_OK;
 }
 
+int drawbar_maximise_eta(drawbar_solver *ws, const drawbar_tractor *t,
+                         const drawbar_soil *sf, const drawbar_soil *sr,
+                         double F_DP, int pull_sweet, const char *name,
+                         double lo, double hi, double *x_opt,
+                         drawbar_point *best)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = maximise_eta_run(ws, t, sf, sr, F_DP, pull_sweet, name, lo, hi, x_opt, best);
+    return dbi_solver_end(ws, rc, "drawbar_maximise_eta");
+}
+
 int drawbar_maximise_eta_grid(const drawbar_tractor *t, const drawbar_soil *sf,
                               const drawbar_soil *sr, double F_DP,
                               int pull_sweet, const char *name, double lo,
@@ -922,7 +919,7 @@ int drawbar_maximise_eta_grid(const drawbar_tractor *t, const drawbar_soil *sf,
         return DRAWBAR_EINVAL;
     /* invalid options are the caller's error, not an allocation failure of
      * the workspaces below */
-    if (opts && drawbar_options_check(opts, NULL, 0) != DRAWBAR_OK)
+    if (opts && drawbar_options_check(opts, NULL) != DRAWBAR_OK)
         return DRAWBAR_EINVAL;
     int nt = threads;
 #ifdef _OPENMP

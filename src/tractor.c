@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "drawbar.h"
+#include "internal.h"
 
 /* Number of primary parameters: the fields of drawbar_tractor, in order. */
 #define N_PRIMARY 21
@@ -223,43 +223,33 @@ int drawbar_tractor_get(const drawbar_tractor *t, const char *name, double *valu
     return DRAWBAR_OK;
 }
 
-int drawbar_tractor_check(const drawbar_tractor *t, char *msg, size_t msglen)
+int drawbar_tractor_check(const drawbar_tractor *t, drawbar_error *err)
 {
-    if (msg && msglen)
-        msg[0] = '\0';
-    if (!t) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "tractor: missing (NULL pointer)");
-        return DRAWBAR_EINVAL;
-    }
+    if (!t)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "tractor", NULL,
+                             "no tractor given (NULL pointer)");
     for (size_t i = 0; i < N_PRIMARY; i++) {
         const drawbar_param *p = &tractor_params[i];
         double v = primary(t, i);
         if (!in_range(p, v)) {
-            if (msg && msglen) {
-                const char *unit = strcmp(p->unit, "-") == 0 ? "" : p->unit;
-                snprintf(msg, msglen,
-                         "%s: %g is %s: allowed %c%g, %g%c%s%s", p->name, v,
-                         isfinite(v) ? "out of range" : "not a finite number",
-                         p->min_open ? '(' : '[', p->min, p->max,
-                         p->max_open ? ')' : ']', *unit ? " " : "", unit);
-            }
-            return DRAWBAR_EINVAL;
+            const char *unit = strcmp(p->unit, "-") == 0 ? "" : p->unit;
+            return dbi_error_num(err, DRAWBAR_EINVAL, p->name, v,
+                                 "%g is %s: allowed %c%g, %g%c%s%s (%s)", v,
+                                 isfinite(v) ? "out of range" : "not a finite number",
+                                 p->min_open ? '(' : '[', p->min, p->max,
+                                 p->max_open ? ')' : ']', *unit ? " " : "", unit,
+                                 p->description);
         }
     }
-    if (t->drive != DRAWBAR_DRIVE_MFWD && t->drive != DRAWBAR_DRIVE_2WD) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "drive: %d is not a drive mode: allowed "
-                     "DRAWBAR_DRIVE_MFWD (0) or DRAWBAR_DRIVE_2WD (1)", t->drive);
-        return DRAWBAR_EINVAL;
-    }
-    if (t->wheel_model < 0 || t->wheel_model >= DRAWBAR_WHEEL_NMODELS) {
-        if (msg && msglen)
-            snprintf(msg, msglen, "wheel_model: %d is not a wheel model: allowed "
-                     "0 (wong-reece) .. %d", t->wheel_model,
-                     DRAWBAR_WHEEL_NMODELS - 1);
-        return DRAWBAR_EINVAL;
-    }
+    if ((int)t->drive != DRAWBAR_DRIVE_MFWD && (int)t->drive != DRAWBAR_DRIVE_2WD)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "drive", (int)t->drive,
+                             "%d is not a drive mode: allowed "
+                             "DRAWBAR_DRIVE_MFWD (0) or DRAWBAR_DRIVE_2WD (1)",
+                             (int)t->drive);
+    if ((int)t->wheel_model < 0 || (int)t->wheel_model >= DRAWBAR_WHEEL_NMODELS)
+        return dbi_error_num(err, DRAWBAR_EINVAL, "wheel_model", (int)t->wheel_model,
+                             "%d is not a wheel model: allowed 0 (wong-reece) .. %d",
+                             (int)t->wheel_model, DRAWBAR_WHEEL_NMODELS - 1);
     /* a tyre deflects by less than its section height (given or derived:
      * h_s = 0.65 b, delta = 0.2 h_s when 0) */
     for (int axle = 0; axle < 2; axle++) {
@@ -268,24 +258,17 @@ int drawbar_tractor_check(const drawbar_tractor *t, char *msg, size_t msglen)
         double b = axle == 0 ? t->b_f : t->b_r;
         if (!(hs > 0.0))
             hs = 0.65 * b;
-        if (de > 0.0 && !(de < hs)) {
-            if (msg && msglen)
-                snprintf(msg, msglen, "%s: %g m is not below the section height "
-                         "h_s = %g m of the tyre", axle == 0 ? "delta_f" : "delta_r",
-                         de, hs);
-            return DRAWBAR_EINVAL;
-        }
+        if (de > 0.0 && !(de < hs))
+            return dbi_error_num(err, DRAWBAR_EINVAL, axle == 0 ? "delta_f" : "delta_r",
+                                 de, "%g m is not below the section height "
+                                 "h_s = %g m of the tyre", de, hs);
     }
     /* The hitch point must lie below the top of the rear tyres: the moment
      * arm (h - r_r) of (2.1) is then between -r_r and +r_r. */
-    if (!(t->h < 2.0 * t->r_r)) {
-        if (msg && msglen)
-            snprintf(msg, msglen,
-                     "h: %g m is above the top of the rear tyres: allowed "
-                     "below 2 r_r = %g m",
-                     t->h, 2.0 * t->r_r);
-        return DRAWBAR_EINVAL;
-    }
+    if (!(t->h < 2.0 * t->r_r))
+        return dbi_error_num(err, DRAWBAR_EINVAL, "h", t->h,
+                             "%g m is above the top of the rear tyres: allowed "
+                             "below 2 r_r = %g m", t->h, 2.0 * t->r_r);
     return DRAWBAR_OK;
 }
 

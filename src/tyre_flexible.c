@@ -127,7 +127,7 @@ int drawbar_flexible_tyre_info(const drawbar_tractor *t, const drawbar_soil *soi
 {
     if (!t || !soil || !out || (axle != 0 && axle != 1))
         return DRAWBAR_EINVAL;
-    if (drawbar_tractor_check(t, NULL, 0) || drawbar_soil_check(soil, NULL, 0))
+    if (drawbar_tractor_check(t, NULL) || drawbar_soil_check(soil, NULL))
         return DRAWBAR_EINVAL;
     double b = axle == 0 ? t->b_f : t->b_r;
     if (!(soil->k_c / b + soil->k_phi > 0.0))

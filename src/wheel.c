@@ -478,16 +478,24 @@ void dbi_wheel_spec_eval(struct drawbar_solver *ws, const wheel_spec *w, double 
 
 /* ---- public single-wheel API ------------------------------------------ */
 
-static int wheel_args_ok(double r, double b, const drawbar_soil *soil, double s)
+static int wheel_args_ok(double r, double b, const drawbar_soil *soil, double s,
+                         drawbar_error *err)
 {
-    if (!soil || !(r > 0.0 && r <= 10.0) || !(b > 0.0 && b <= 10.0))
-        return 0;
+    if (!(r > 0.0 && r <= 10.0))
+        return !dbi_error_num(err, DRAWBAR_EINVAL, "r", r, "%g m: the wheel radius "
+                              "must be above 0 and at most 10 m", r);
+    if (!(b > 0.0 && b <= 10.0))
+        return !dbi_error_num(err, DRAWBAR_EINVAL, "b", b, "%g m: the contact width "
+                              "must be above 0 and at most 10 m", b);
     if (!(s > -1.0 && s <= 1.0))
-        return 0;
-    if (drawbar_soil_check(soil, NULL, 0) != DRAWBAR_OK)
+        return !dbi_error_num(err, DRAWBAR_EINVAL, "s", s, "%g is outside -1 < s <= 1 "
+                              "(the slip (2.3))", s);
+    if (drawbar_soil_check(soil, err) != DRAWBAR_OK)
         return 0;
     if (!(soil->k_c / b + soil->k_phi > 0.0))
-        return 0;
+        return !dbi_error_num(err, DRAWBAR_EINVAL, "k_c", soil->k_c, "k_c / b + k_phi "
+                              "= %g must be positive (the Bekker modulus of this "
+                              "width b = %g m)", soil->k_c / b + soil->k_phi, b);
     return 1;
 }
 
@@ -505,18 +513,31 @@ static void fill_wheel(double r, double s, double th1, const wheel_eval *e,
     out->sigma_m = e->sigma_m;
 }
 
-int drawbar_wheel_forces(drawbar_solver *ws, double r, double b,
+static int wheel_forces_run(drawbar_solver *ws, double r, double b,
                          const drawbar_soil *soil, double s, double theta_1,
                          drawbar_wheel *out)
 {
-    if (!ws || !out || !wheel_args_ok(r, b, soil, s))
+    if (!out || !wheel_args_ok(r, b, soil, s, &ws->err))
         return DRAWBAR_EINVAL;
     if (!(theta_1 > 0.0 && theta_1 <= WHEEL_THETA_MAX))
-        return DRAWBAR_EINVAL;
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, "theta_1", theta_1, "%g rad "
+                             "is outside 0 < theta_1 <= %g rad (the entry angle)",
+                             theta_1, WHEEL_THETA_MAX);
     wheel_eval e;
     dbi_wheel_evaluate(ws, r, b, soil, s, theta_1, 0, &e);
     fill_wheel(r, s, theta_1, &e, out);
     return DRAWBAR_OK;
+}
+
+int drawbar_wheel_forces(drawbar_solver *ws, double r, double b,
+                         const drawbar_soil *soil, double s, double theta_1,
+                         drawbar_wheel *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = wheel_forces_run(ws, r, b, soil, s, theta_1, out);
+    return dbi_solver_end(ws, rc, "drawbar_wheel_forces");
 }
 
 /*
@@ -525,17 +546,22 @@ int drawbar_wheel_forces(drawbar_solver *ws, double r, double b,
  * bracket that shrinks with every evaluation (so it cannot diverge), with the
  * relative load residual verified below 1e-12.
  */
-int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
+static int wheel_solve_load_run(drawbar_solver *ws, double r, double b,
                              const drawbar_soil *soil, double s, double V,
                              drawbar_wheel *out)
 {
-    if (!ws || !out || !wheel_args_ok(r, b, soil, s) || !(V > 0.0 && V < 1e9))
+    if (!out || !wheel_args_ok(r, b, soil, s, &ws->err))
         return DRAWBAR_EINVAL;
+    if (!(V > 0.0 && V < 1e9))
+        return dbi_error_num(&ws->err, DRAWBAR_EINVAL, "V", V, "%g N: the wheel load "
+                             "must be above 0 and below 1e9 N", V);
     wheel_eval e;
     double lo = 0.0, hi = WHEEL_THETA_MAX;
     dbi_wheel_evaluate(ws, r, b, soil, s, hi, 1, &e);
     if (e.V < V)
-        return DRAWBAR_ERANGE;
+        return dbi_error_num(&ws->err, DRAWBAR_ERANGE, "V", V, "%g N is more than the "
+                             "wheel carries at the largest entry angle %g rad "
+                             "(%g N): it would sink in", V, WHEEL_THETA_MAX, e.V);
     /* Bekker's closed form for the sinkage (1.48) as the start */
     double k = soil->k_c / b + soil->k_phi, n = soil->n;
     double z0 = pow(3.0 * V / ((3.0 - n) * k * b * sqrt(2.0 * r)), 2.0 / (2.0 * n + 1.0));
@@ -561,4 +587,15 @@ int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
         th = nt;
     }
     return DRAWBAR_ENOCONV;
+}
+
+int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
+                             const drawbar_soil *soil, double s, double V,
+                             drawbar_wheel *out)
+{
+    if (!ws)
+        return DRAWBAR_EINVAL;
+    dbi_solver_begin(ws);
+    int rc = wheel_solve_load_run(ws, r, b, soil, s, V, out);
+    return dbi_solver_end(ws, rc, "drawbar_wheel_solve_load");
 }

@@ -26,6 +26,7 @@
 #include "drawbar.h"
 #include "plot.h"
 #include "testdata.h"
+#include "test_errmsg.h"
 
 /* cli/plot_calibration.c (not in its header: only for this test). */
 int cli_plot_title_split(const char *title, double capacity, size_t *split,
@@ -122,7 +123,7 @@ static void test_noiseless_round_trip(void **state)
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
     char msg[512];
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     truth(&s, &t, x);
     /* exact data: the cost vanishes and the truth is recovered closely */
     assert_true(r.cost < 1e-12);
@@ -153,7 +154,7 @@ static void test_maxxum_one_percent_noise(void **state)
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
     char msg[512];
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_true(r.R2[DRAWBAR_CH_ETA_T] > 0.99);
     assert_true(r.lm_info >= 1 && r.lm_info <= 4);
     assert_int_equal(r.rank, 4);
@@ -199,7 +200,7 @@ static void test_coverage(void **state)
         sp.starts = 6;
         drawbar_calib_result r;
         memset(&r, 0, sizeof r);
-        assert_int_equal(drawbar_calib_fit(&sp, &r, NULL, 0), DRAWBAR_OK);
+        assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
         for (int k = 0; k < DRAWBAR_CALIB_NPARAMS; k++) {
             if (!(sp.fit >> k & 1u))
                 continue;
@@ -236,9 +237,9 @@ static void test_threads_do_not_change_result(void **state)
     memset(&r1, 0, sizeof r1);
     memset(&r2, 0, sizeof r2);
     sp.threads = 1;
-    assert_int_equal(drawbar_calib_fit(&sp, &r1, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_fit(&sp, &r1, NULL), DRAWBAR_OK);
     sp.threads = 3;
-    assert_int_equal(drawbar_calib_fit(&sp, &r2, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_fit(&sp, &r2, NULL), DRAWBAR_OK);
     assert_memory_equal(r1.x, r2.x, sizeof r1.x);
     assert_memory_equal(r1.std_error, r2.std_error, sizeof r1.std_error);
     assert_int_equal(r1.best_start, r2.best_start);
@@ -265,7 +266,7 @@ static void test_point_above_traction_limit(void **state)
     sp.fit |= 1u << DRAWBAR_CALIB_PHI | 1u << DRAWBAR_CALIB_C;
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_validate(&sp, &r, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_validate(&sp, &r, NULL), DRAWBAR_OK);
     assert_true(r.n_above_limit > 0);
     size_t i_last = NOBS - 1;
     assert_int_equal(r.status[i_last], DRAWBAR_ENOEQUIL);
@@ -273,7 +274,7 @@ static void test_point_above_traction_limit(void **state)
     assert_true(isfinite(r.model[i_last * DRAWBAR_NCHANNELS + DRAWBAR_CH_ETA_T]));
     sp.starts = 4;
     sp.profile = 0;
-    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n_above_limit, 0);
     assert_true(r.R2[DRAWBAR_CH_ETA_T] > 0.999);
     drawbar_calib_result_free(&r);
@@ -321,7 +322,7 @@ static void test_wheel_round_trip(void **state)
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
     char msg[256];
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_true(fabs(r.x[DRAWBAR_CALIB_PHI] - s.phi) < 1e-4);
     assert_true(fabs(r.x[DRAWBAR_CALIB_J_0] - s.j_0) < 1e-5);
     assert_true(isnan(r.eta_tr));
@@ -347,7 +348,7 @@ static void test_nine_parameters_flags(void **state)
     sp.starts = 4;
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
     assert_true(r.R2[DRAWBAR_CH_ETA_T] > 0.99);
     /* one efficiency curve cannot determine nine parameters (MODEL.md 8) */
     assert_true(r.poorly_determined != 0 || r.confounded != 0);
@@ -366,31 +367,31 @@ static void test_check_errors(void **state)
     drawbar_calib_spec sp;
     char msg[512];
     maxxum_spec(&sp, &t, &s, obs);
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
 
     sp.fit = 0;
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "fit"));
 
     maxxum_spec(&sp, &t, &s, obs);
     sp.lower[DRAWBAR_CALIB_PHI] = -1.0;
     sp.fit |= 1u << DRAWBAR_CALIB_PHI;
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "phi"));
 
     maxxum_spec(&sp, &t, &s, obs);
     sp.upper[DRAWBAR_CALIB_C_1] = 0.4; /* the start 0.50 is outside */
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "start value"));
 
     maxxum_spec(&sp, &t, &s, obs);
     sp.nobs = 3; /* 3 values for 4 parameters */
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "more observations"));
 
     maxxum_spec(&sp, &t, &s, obs);
     sp.channels = 1u << DRAWBAR_CH_S_R; /* not measured */
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "s_r"));
 
     maxxum_spec(&sp, &t, &s, obs);
@@ -398,19 +399,19 @@ static void test_check_errors(void **state)
     sp.r = 0.2;
     sp.b = 0.1;
     sp.channels = 1u << DRAWBAR_CH_H;
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
 
     maxxum_spec(&sp, &t, &s, obs);
     drawbar_calib_obs bad[NOBS];
     memcpy(bad, obs, sizeof bad);
     bad[4].F_DP = -10.0;
     sp.obs = bad;
-    assert_int_equal(drawbar_calib_check(&sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "observation 4"));
 
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_null(r.model);
 
     assert_string_equal(drawbar_calib_param_name(DRAWBAR_CALIB_K_PHI), "k_phi");
@@ -487,7 +488,7 @@ static void test_published_wheel_fit(void **state)
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
     char msg[256];
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     cli_testdata_free(&d);
     assert_true(r.lm_info >= 1 && r.lm_info <= 4);
     assert_int_equal(r.count[DRAWBAR_CH_M], 5); /* M empty at s = 0 */

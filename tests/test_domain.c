@@ -453,9 +453,9 @@ static void test_whole_domain(void **state)
         if (rng_unit(&r) < 0.2)
             random_soil(&r, &sr);
         ty.configs++;
-        if (drawbar_tractor_check(&t, NULL, 0) != DRAWBAR_OK ||
-            drawbar_soil_check(&sf, NULL, 0) != DRAWBAR_OK ||
-            drawbar_soil_check(&sr, NULL, 0) != DRAWBAR_OK) {
+        if (drawbar_tractor_check(&t, NULL) != DRAWBAR_OK ||
+            drawbar_soil_check(&sf, NULL) != DRAWBAR_OK ||
+            drawbar_soil_check(&sr, NULL) != DRAWBAR_OK) {
             ty.rejected_configs++; /* outside the library's own ranges */
             continue;
         }

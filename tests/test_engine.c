@@ -20,6 +20,7 @@
 #define G_PER_KWH (1e-3 / 3.6e6)
 
 #include "test_util.h"
+#include "test_errmsg.h"
 
 static drawbar_engine preset_engine(const char *name, drawbar_gearbox *g)
 {
@@ -43,7 +44,7 @@ static drawbar_engine bumpy(void)
     }
     e.omega_rated = e.omega[6];
     e.omega_high_idle = 2250 * RPM;
-    assert_int_equal(drawbar_engine_check(&e, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_engine_check(&e, NULL), DRAWBAR_OK);
     return e;
 }
 
@@ -123,25 +124,25 @@ static void test_engine_check(void **state)
     drawbar_engine e = bumpy(), x;
     x = e;
     x.omega[3] = x.omega[2];
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "speeds"));
     x = e;
     x.omega_rated = 2000 * RPM;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "rated_speed"));
     x = e;
     x.omega_high_idle = x.omega_rated;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "high_idle"));
     x = e;
     x.torque[2] = NAN;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     x = e;
     x.npoints = 1;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     x = e;
     x.fuel_model = DRAWBAR_FUEL_MAP; /* no map */
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
 }
 
 /* ASABE D497 as published: (0.22 X + 0.096) L/kWh times P_rated at full
@@ -198,7 +199,7 @@ static void test_fuel_map(void **state)
         e.map_torque[j] = Ms[j];
     for (int k = 0; k < 6; k++)
         e.map_sfc[k] = g[k] * G_PER_KWH;
-    assert_int_equal(drawbar_engine_check(&e, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_engine_check(&e, NULL), DRAWBAR_OK);
     double mdot;
     int cl;
     for (int i = 0; i < 3; i++)
@@ -215,7 +216,7 @@ static void test_fuel_map(void **state)
     assert_int_equal(cl, 1);
     assert_close(mdot / (2500 * RPM * 600) / G_PER_KWH, 220, 1e-9);
     e.map_sfc[3] = 1.0 * G_PER_KWH; /* a unit mistake */
-    assert_int_equal(drawbar_engine_check(&e, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_engine_check(&e, NULL), DRAWBAR_EINVAL);
 }
 
 /* Presets: the published numbers hold (T7-260 194 kW and 1349 N m, Maxxum
@@ -237,7 +238,7 @@ static void test_presets(void **state)
         assert_true(g.tau[k] < g.tau[k - 1]);
     drawbar_tractor t;
     drawbar_tractor_preset_get("t7-260", &t);
-    assert_int_equal(drawbar_gearbox_check(&g, &t, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_gearbox_check(&g, &t, NULL), DRAWBAR_OK);
 
     drawbar_engine mx = preset_engine("maxxum-115", &g);
     assert_close(mx.torque[mx.npoints - 1] * mx.omega_rated, 85e3, 0.01 * 85e3);
@@ -247,8 +248,8 @@ static void test_presets(void **state)
     const drawbar_engine_preset *ps = drawbar_engine_presets(&n);
     assert_true(n >= 2);
     for (size_t i = 0; i < n; i++) {
-        assert_int_equal(drawbar_engine_check(&ps[i].engine, NULL, 0), DRAWBAR_OK);
-        assert_int_equal(drawbar_gearbox_check(&ps[i].gearbox, NULL, NULL, 0), DRAWBAR_OK);
+        assert_int_equal(drawbar_engine_check(&ps[i].engine, NULL), DRAWBAR_OK);
+        assert_int_equal(drawbar_gearbox_check(&ps[i].gearbox, NULL, NULL), DRAWBAR_OK);
         int assumed = 0;
         for (int k = 0; ps[i].notes[k]; k++)
             assumed += strstr(ps[i].notes[k], "assumed") != NULL;
@@ -263,14 +264,14 @@ static void test_presets(void **state)
     drawbar_engine_preset_get("t7-260", NULL, &g);
     drawbar_tractor_preset_get("t7-260", &t);
     g.tau_d = drawbar_tractor_tau_d(&t);
-    assert_int_equal(drawbar_gearbox_check(&g, &t, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_gearbox_check(&g, &t, NULL), DRAWBAR_OK);
     g.tau_d *= 1.01;
     char msg[256];
-    assert_int_equal(drawbar_gearbox_check(&g, &t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&g, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "tau_d"));
     g.tau_d = 0;
     g.tau[3] = -1;
-    assert_int_equal(drawbar_gearbox_check(&g, &t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&g, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
 }
 
 /* D497 units to SI: D = F_i (A + B S + C S^2) w d with S in km/h, d in cm. */
@@ -289,7 +290,7 @@ static void test_implement(void **state)
     assert_int_equal(drawbar_implement_from_d497(1, 100, 0, 0, 0, 0.2, &imp), DRAWBAR_EINVAL);
     char msg[128];
     drawbar_implement bad = {1, 1, 0, 0, 1, NAN};
-    assert_int_equal(drawbar_implement_check(&bad, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_implement_check(&bad, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "depth"));
 }
 

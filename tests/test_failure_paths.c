@@ -183,7 +183,7 @@ static void test_every_status(void **state)
     drawbar_study_result res;
     memset(&res, 0, sizeof res);
     fail_after(0);
-    rc = drawbar_study_run(&spec, &res);
+    rc = drawbar_study_run(&spec, &res, NULL);
     fail_never();
     assert_int_equal(rc, DRAWBAR_ENOMEM);
     seen_status[rc] = 1;
@@ -247,7 +247,7 @@ static int body_study(int expect_failure)
     small_study(&spec);
     drawbar_study_result res;
     memset(&res, 0, sizeof res);
-    int rc = drawbar_study_run(&spec, &res);
+    int rc = drawbar_study_run(&spec, &res, NULL);
     int ok = expect_failure ? rc == DRAWBAR_ENOMEM : rc == DRAWBAR_OK && res.n == 4;
     if (!expect_failure && ok) {
         drawbar_cosine_summary cs[3 * 2];
@@ -267,7 +267,7 @@ static int body_cosines(int expect_failure)
         drawbar_study_spec spec;
         small_study(&spec);
         memset(&res, 0, sizeof res);
-        assert_int_equal(drawbar_study_run(&spec, &res), DRAWBAR_OK);
+        assert_int_equal(drawbar_study_run(&spec, &res, NULL), DRAWBAR_OK);
         have = 1;
         fail_after(saved);
     }

@@ -24,6 +24,7 @@
 
 #include "drawbar.h"
 #include "input.h"
+#include "test_errmsg.h"
 
 static char tmpdir[256];
 static int file_counter;
@@ -206,7 +207,7 @@ static void test_soil_set_get_check(void **state)
     drawbar_soil s;
     char msg[256];
     assert_int_equal(drawbar_soil_preset_get("lete-sand", &s), DRAWBAR_OK);
-    assert_int_equal(drawbar_soil_check(&s, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     double v;
     assert_int_equal(drawbar_soil_get(&s, "k_phi", &v), DRAWBAR_OK);
     assert_true(v == 4.530e6);
@@ -228,17 +229,17 @@ static void test_soil_set_get_check(void **state)
     s = before;
     s.c_1 = 0.6;
     s.c_2 = 0.4;
-    assert_int_equal(drawbar_soil_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "c_1 + c_2"));
     s = before;
     s.j_0 = NAN;
-    assert_int_equal(drawbar_soil_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "j_0: "));
     assert_non_null(strstr(msg, "(0, 1] m"));
     s = before;
     s.n = -1;
-    assert_int_equal(drawbar_soil_check(&s, NULL, 0), DRAWBAR_EINVAL);
-    assert_int_equal(drawbar_soil_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_soil_check(&s, NULL), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_soil_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
 }
 
 static void test_soil_presets(void **state)
@@ -257,7 +258,7 @@ static void test_soil_presets(void **state)
         assert_non_null(p[i].description);
         assert_true(p[i].eta_tr == eta[i]);
         assert_true(p[i].soil.c_3 == -0.125);
-        if (drawbar_soil_check(&p[i].soil, msg, sizeof msg) != DRAWBAR_OK)
+        if (test_msg(drawbar_soil_check(&p[i].soil, TEST_ERR), msg, sizeof msg) != DRAWBAR_OK)
             fail_msg("preset %s fails check: %s", p[i].name, msg);
         drawbar_soil s;
         assert_int_equal(drawbar_soil_preset_get(names[i], &s), DRAWBAR_OK);
@@ -333,18 +334,18 @@ static void test_tractor_check(void **state)
     assert_int_equal(drawbar_tractor_preset_get("standard", &t), DRAWBAR_OK);
     drawbar_tractor ok = t;
     t.h = 1.9; /* above the rear tyres, 2 r_r = 1.8 m */
-    assert_int_equal(drawbar_tractor_check(&t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "h: "));
     t = ok;
     t.tau_tr = 0.0;
-    assert_int_equal(drawbar_tractor_check(&t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "tau_tr: 0 is out of range: allowed (0, 10000]"));
     t = ok;
     t.r_f = NAN;
-    assert_int_equal(drawbar_tractor_check(&t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "r_f: "));
     assert_non_null(strstr(msg, "not a finite number"));
-    assert_int_equal(drawbar_tractor_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
 }
 
 static void test_tractor_presets(void **state)
@@ -355,7 +356,7 @@ static void test_tractor_presets(void **state)
     assert_int_equal(n, 6);
     for (size_t i = 0; i < n; i++) {
         char msg[256];
-        if (drawbar_tractor_check(&p[i].tractor, msg, sizeof msg) != DRAWBAR_OK)
+        if (test_msg(drawbar_tractor_check(&p[i].tractor, TEST_ERR), msg, sizeof msg) != DRAWBAR_OK)
             fail_msg("preset %s fails check: %s", p[i].name, msg);
         drawbar_soil s;
         assert_int_equal(drawbar_soil_preset_get(p[i].default_soil, &s), DRAWBAR_OK);

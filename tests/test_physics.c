@@ -513,7 +513,7 @@ static void test_statuses(void **state)
     drawbar_options o;
     drawbar_options_default(&o);
     o.quad_nodes = 1;
-    assert_int_equal(drawbar_options_check(&o, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_options_check(&o, NULL), DRAWBAR_EINVAL);
     assert_null(drawbar_solver_alloc(&o));
     /* an iteration cap too small to converge reports it (and no number) */
     drawbar_options_default(&o);

@@ -20,6 +20,7 @@
 #include <cmocka.h>
 
 #include "drawbar.h"
+#include "test_errmsg.h"
 
 #define R_WHEEL 0.157
 #define B_WHEEL 0.165
@@ -94,7 +95,7 @@ static void test_validate_wheel(void **state)
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
     char msg[256];
-    assert_int_equal(drawbar_calib_validate(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_validate(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_int_equal(r.fit, 0);
     assert_true(isnan(r.eta_tr)); /* wheel data */
     assert_true(isnan(r.std_error[DRAWBAR_CALIB_PHI]));
@@ -148,7 +149,7 @@ static void test_one_parameter_profile(void **state)
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
     char msg[256];
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     double x = r.x[DRAWBAR_CALIB_PHI], se = r.std_error[DRAWBAR_CALIB_PHI];
     assert_true(r.lm_info >= 1 && r.lm_info <= 4);
     assert_int_equal(r.rank, 1);
@@ -192,7 +193,7 @@ static void test_optimum_on_bound(void **state)
     sp.profile = 1;
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
     double range = sp.upper[DRAWBAR_CALIB_C] - sp.lower[DRAWBAR_CALIB_C];
     assert_true(r.x[DRAWBAR_CALIB_C] - sp.lower[DRAWBAR_CALIB_C] < 1e-6 * range);
     assert_true(r.at_bound >> DRAWBAR_CALIB_C & 1u);

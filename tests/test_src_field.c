@@ -38,7 +38,7 @@ static drawbar_engine curve3(double T0, double T1, double T2)
     e.torque[2] = T2;
     e.omega_rated = 300.0;
     e.omega_high_idle = 330.0;
-    assert_int_equal(drawbar_engine_check(&e, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_engine_check(&e, NULL), DRAWBAR_OK);
     return e;
 }
 
@@ -93,7 +93,7 @@ static void test_two_point_engine(void **state)
     e.torque[1] = 600.0;
     e.omega_rated = 200.0;
     e.omega_high_idle = 220.0;
-    assert_int_equal(drawbar_engine_check(&e, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_engine_check(&e, NULL), DRAWBAR_OK);
     double d;
     for (double w = 100.0; w <= 200.0; w += 12.5) {
         assert_close(drawbar_engine_full_load(&e, w, &d), 1400.0 - 4.0 * w, 1e-9);
@@ -255,7 +255,7 @@ static void test_field_engine_point_modes(void **state)
     e2.torque[1] = 600.0;
     e2.omega_rated = 200.0;
     e2.omega_high_idle = 380.0;
-    assert_int_equal(drawbar_engine_check(&e2, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_engine_check(&e2, NULL), DRAWBAR_OK);
     double wr = e2.omega_rated, wh = e2.omega_high_idle, Mr = e2.torque[1];
     double w = 150.0;
     double Mmax = drawbar_engine_max_torque(&e2, w);

@@ -25,6 +25,7 @@
 #include "internal.h"
 
 #include "test_util.h"
+#include "test_errmsg.h"
 
 /* msg starts with "prefix" */
 static void assert_prefix(const char *msg, const char *prefix)
@@ -67,7 +68,7 @@ static void test_soil_every_range(void **state)
     assert_ptr_equal(drawbar_soil_params(NULL), tab);
     drawbar_soil base;
     assert_int_equal(drawbar_soil_preset_get("lete-sand", &base), DRAWBAR_OK);
-    assert_int_equal(drawbar_soil_check(&base, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_soil_check(&base, NULL), DRAWBAR_OK);
     size_t checked = 0;
     for (size_t i = 0; i < n; i++) {
         const drawbar_param *p = &tab[i];
@@ -104,13 +105,13 @@ static void test_soil_every_range(void **state)
                 continue;
             memcpy(field, &bad[k], sizeof bad[k]);
             char msg[256];
-            assert_int_equal(drawbar_soil_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+            assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
             char want[64];
             snprintf(want, sizeof want, "%s: ", p->name);
             assert_prefix(msg, want);
             assert_contains(msg, isfinite(bad[k]) ? "out of range" : "not a finite number");
             /* no message buffer: still the status */
-            assert_int_equal(drawbar_soil_check(&s, NULL, 0), DRAWBAR_EINVAL);
+            assert_int_equal(drawbar_soil_check(&s, NULL), DRAWBAR_EINVAL);
             checked++;
         }
         /* the bounds themselves: allowed unless open */
@@ -140,15 +141,15 @@ static void test_soil_names_and_combination(void **state)
     assert_int_equal(drawbar_soil_set(&s, "c_1", 0.6), DRAWBAR_OK);
     assert_int_equal(drawbar_soil_set(&s, "c_2", 0.4), DRAWBAR_OK);
     char msg[256];
-    assert_int_equal(drawbar_soil_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "c_2: c_1 + c_2");
-    assert_int_equal(drawbar_soil_check(&s, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_soil_check(&s, NULL), DRAWBAR_EINVAL);
     assert_int_equal(drawbar_soil_set(&s, "c_2", 0.39), DRAWBAR_OK);
-    assert_int_equal(drawbar_soil_check(&s, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_string_equal(msg, "");
-    assert_int_equal(drawbar_soil_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_soil_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "soil: missing");
-    assert_int_equal(drawbar_soil_check(NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_soil_check(NULL, NULL), DRAWBAR_EINVAL);
 
     /* presets: every one valid, names unique; unknown names refused */
     size_t np = 0;
@@ -156,7 +157,7 @@ static void test_soil_names_and_combination(void **state)
     assert_true(np >= 5);
     assert_ptr_equal(drawbar_soil_presets(NULL), pr);
     for (size_t i = 0; i < np; i++) {
-        assert_int_equal(drawbar_soil_check(&pr[i].soil, NULL, 0), DRAWBAR_OK);
+        assert_int_equal(drawbar_soil_check(&pr[i].soil, NULL), DRAWBAR_OK);
         assert_int_equal(drawbar_soil_preset_get(pr[i].name, &s), DRAWBAR_OK);
         assert_memory_equal(&s, &pr[i].soil, sizeof s);
         /* the loams carry c_3 = -0.125 (drawbar.h) */
@@ -222,11 +223,11 @@ static void test_tractor_every_range(void **state)
             drawbar_tractor u = t;
             memcpy((char *)&u + (field - (char *)&t), &bad[k], sizeof bad[k]);
             char msg[256], want[64];
-            assert_int_equal(drawbar_tractor_check(&u, msg, sizeof msg), DRAWBAR_EINVAL);
+            assert_int_equal(test_msg(drawbar_tractor_check(&u, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
             snprintf(want, sizeof want, "%s: ", p->name);
             assert_prefix(msg, want);
             assert_contains(msg, isfinite(bad[k]) ? "out of range" : "not a finite number");
-            assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_EINVAL);
+            assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_EINVAL);
         }
     }
     assert_int_equal(nprim, 21);
@@ -306,54 +307,54 @@ static void test_tractor_whole_checks(void **state)
     (void)state;
     char msg[256];
     drawbar_tractor t = standard();
-    assert_int_equal(drawbar_tractor_check(&t, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_tractor_check(&t, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_string_equal(msg, "");
-    assert_int_equal(drawbar_tractor_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "tractor: missing");
-    assert_int_equal(drawbar_tractor_check(NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(NULL, NULL), DRAWBAR_EINVAL);
 
     drawbar_tractor u = t;
     u.drive = 2;
-    assert_int_equal(drawbar_tractor_check(&u, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&u, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "drive: 2");
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_EINVAL);
     u.drive = DRAWBAR_DRIVE_2WD;
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_OK);
 
     u = t;
     u.wheel_model = DRAWBAR_WHEEL_NMODELS;
-    assert_int_equal(drawbar_tractor_check(&u, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&u, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "wheel_model: ");
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_EINVAL);
     u.wheel_model = -1;
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_EINVAL);
 
     /* the deflection must stay below the section height, given or derived
      * (h_s = 0.65 b) */
     u = t;
     u.delta_r = 0.65 * u.b_r; /* equal to the derived h_s: not below */
-    assert_int_equal(drawbar_tractor_check(&u, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&u, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "delta_r: ");
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_EINVAL);
     u.delta_r = 0.64 * u.b_r;
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_OK);
     u = t;
     u.h_s_f = 0.2;
     u.delta_f = 0.25;
-    assert_int_equal(drawbar_tractor_check(&u, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&u, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "delta_f: ");
     u.delta_f = 0.19;
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_OK);
 
     /* the hitch below the top of the rear tyres: h < 2 r_r */
     u = t;
     u.h = 2.0 * u.r_r;
-    assert_int_equal(drawbar_tractor_check(&u, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_tractor_check(&u, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "h: ");
     assert_contains(msg, "above the top of the rear tyres");
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_EINVAL);
     u.h = 2.0 * u.r_r * (1.0 - 1e-9);
-    assert_int_equal(drawbar_tractor_check(&u, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_tractor_check(&u, NULL), DRAWBAR_OK);
 
     /* presets */
     size_t np = 0;
@@ -361,7 +362,7 @@ static void test_tractor_whole_checks(void **state)
     assert_true(np >= 6);
     assert_ptr_equal(drawbar_tractor_presets(NULL), pr);
     for (size_t i = 0; i < np; i++) {
-        assert_int_equal(drawbar_tractor_check(&pr[i].tractor, NULL, 0), DRAWBAR_OK);
+        assert_int_equal(drawbar_tractor_check(&pr[i].tractor, NULL), DRAWBAR_OK);
         drawbar_soil s;
         assert_int_equal(drawbar_soil_preset_get(pr[i].default_soil, &s), DRAWBAR_OK);
         int nn = 0;
@@ -451,7 +452,7 @@ static void test_solver_options(void **state)
     assert_int_equal(d.max_iter, 50);
     assert_int_equal(d.method, DRAWBAR_METHOD_NEWTON);
     char msg[128];
-    assert_int_equal(drawbar_options_check(&d, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_options_check(&d, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     struct {
         int field;
         double value;
@@ -472,9 +473,9 @@ static void test_solver_options(void **state)
         case 3: o.max_iter = (int)bad[i].value; break;
         default: o.method = (int)bad[i].value; break;
         }
-        assert_int_equal(drawbar_options_check(&o, msg, sizeof msg), DRAWBAR_EINVAL);
+        assert_int_equal(test_msg(drawbar_options_check(&o, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
         assert_prefix(msg, bad[i].name);
-        assert_int_equal(drawbar_options_check(&o, NULL, 0), DRAWBAR_EINVAL);
+        assert_int_equal(drawbar_options_check(&o, NULL), DRAWBAR_EINVAL);
         /* an invalid option set gives no workspace */
         assert_null(drawbar_solver_alloc(&o));
         struct drawbar_solver ws;
@@ -487,7 +488,7 @@ static void test_solver_options(void **state)
     o.tol = 1e-15;
     o.max_iter = 10000;
     o.method = DRAWBAR_METHOD_HYBRJ;
-    assert_int_equal(drawbar_options_check(&o, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_options_check(&o, NULL), DRAWBAR_OK);
 
     /* the evaluation counter counts quadrature nodes: one wheel evaluation
      * with the unsplit arc is 2 nodes per Gauss point (front and rear
@@ -562,8 +563,8 @@ static void test_engine_checks(void **state)
     (void)state;
     char msg[256];
     drawbar_engine e = simple_engine(), x;
-    assert_int_equal(drawbar_engine_check(&e, msg, sizeof msg), DRAWBAR_OK);
-    assert_int_equal(drawbar_engine_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&e, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_engine_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "engine: missing");
     drawbar_engine_init(NULL); /* accepted */
     drawbar_engine z;
@@ -574,64 +575,64 @@ static void test_engine_checks(void **state)
 
     x = e;
     x.npoints = DRAWBAR_ENGINE_MAX_POINTS + 1;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "speeds: ");
     x = e;
     x.omega[0] = -1.0;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "speeds: point 1 ");
     x = e;
     x.torque[1] = 0.0;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "torques: point 2 ");
     x = e;
     x.omega_high_idle = 2.0 * x.omega_rated; /* droop 100 % */
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "high_idle: ");
     x = e;
     x.fuel_density = 300.0;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "density: ");
     x.fuel_density = 0.0; /* 0: the default density */
-    assert_int_equal(drawbar_engine_check(&x, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_engine_check(&x, NULL), DRAWBAR_OK);
     x = e;
     x.fuel_model = 7;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "fuel model: 7");
     x = e;
     with_map(&x);
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     drawbar_engine m = x;
     x.map_ntorque = DRAWBAR_FUEL_MAP_MAX + 1;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "fuel map: ");
     x = m;
     x.map_omega[1] = x.map_omega[0];
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "fuel map speeds: node 2");
     x = m;
     x.map_torque[2] = 400.0;
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "fuel map torques: node 3");
     x = m;
     x.map_sfc[4] = 20.0 * G_PER_KWH; /* a unit mistake */
-    assert_int_equal(drawbar_engine_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_engine_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "fuel map: value 2 of speed row 2");
     x = m;
     x.map_sfc[0] = NAN;
-    assert_int_equal(drawbar_engine_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_engine_check(&x, NULL), DRAWBAR_EINVAL);
     x.map_sfc[0] = 6000.0 * G_PER_KWH;
-    assert_int_equal(drawbar_engine_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_engine_check(&x, NULL), DRAWBAR_EINVAL);
 
     /* presets: every one valid, each tractor preset it names exists */
     size_t np = 0;
     const drawbar_engine_preset *ep = drawbar_engine_presets(&np);
     assert_true(np >= 1);
     for (size_t i = 0; i < np; i++) {
-        assert_int_equal(drawbar_engine_check(&ep[i].engine, NULL, 0), DRAWBAR_OK);
+        assert_int_equal(drawbar_engine_check(&ep[i].engine, NULL), DRAWBAR_OK);
         drawbar_tractor t;
         assert_int_equal(drawbar_tractor_preset_get(ep[i].tractor, &t), DRAWBAR_OK);
-        assert_int_equal(drawbar_gearbox_check(&ep[i].gearbox, &t, NULL, 0), DRAWBAR_OK);
+        assert_int_equal(drawbar_gearbox_check(&ep[i].gearbox, &t, NULL), DRAWBAR_OK);
     }
     drawbar_gearbox g;
     assert_int_equal(drawbar_engine_preset_get("standard", &x, &g), DRAWBAR_EUNKNOWN);
@@ -651,44 +652,44 @@ static void test_gearbox_implement_checks(void **state)
     g.tau[1] = 120.0;
     strcpy(g.name[0], "1");
     strcpy(g.name[1], "2");
-    assert_int_equal(drawbar_gearbox_check(&g, &t, msg, sizeof msg), DRAWBAR_OK);
-    assert_int_equal(drawbar_gearbox_check(NULL, &t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&g, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_gearbox_check(NULL, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "ratios: 0 gears");
-    assert_int_equal(drawbar_gearbox_check(NULL, NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(NULL, NULL, NULL), DRAWBAR_EINVAL);
     drawbar_gearbox x = g;
     x.ngears = 0;
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&x, NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "ratios: 0 gears");
     x = g;
     x.tau[1] = 0.0;
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&x, NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "ratios: gear 2");
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL), DRAWBAR_EINVAL);
     x.tau[1] = 1e4;
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL), DRAWBAR_EINVAL);
     x = g;
     x.name[0][0] = '\0';
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&x, NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "names: gear 1");
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL), DRAWBAR_EINVAL);
     x = g;
     memset(x.name[1], 'A', DRAWBAR_GEAR_NAME); /* no terminating NUL */
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL), DRAWBAR_EINVAL);
     x = g;
     x.tau_d = -1.0;
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&x, NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "tau_d: ");
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL), DRAWBAR_EINVAL);
     /* tau_d must agree with the tractor's (1 + L) / K_W */
     x = g;
     x.tau_d = (1.0 + t.L) / (t.r_f / t.r_r);
-    assert_int_equal(drawbar_gearbox_check(&x, &t, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_gearbox_check(&x, &t, NULL), DRAWBAR_OK);
     x.tau_d *= 1.0 + 1e-6;
-    assert_int_equal(drawbar_gearbox_check(&x, &t, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_gearbox_check(&x, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "tau_d: ");
     assert_contains(msg, "lead");
-    assert_int_equal(drawbar_gearbox_check(&x, &t, NULL, 0), DRAWBAR_EINVAL);
-    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_gearbox_check(&x, &t, NULL), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_gearbox_check(&x, NULL, NULL), DRAWBAR_OK);
 
     /* implement: D497 units to SI, D = F_i (A + B S + C S^2) w d_cm with S
      * in km/h */
@@ -707,7 +708,7 @@ static void test_gearbox_implement_checks(void **state)
     drawbar_implement keep = imp;
     assert_int_equal(drawbar_implement_from_d497(Fi, -A, B, C, w, d, &imp), DRAWBAR_EINVAL);
     assert_memory_equal(&imp, &keep, sizeof imp);
-    assert_int_equal(drawbar_implement_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_implement_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "implement: missing");
     struct {
         int f;
@@ -724,9 +725,9 @@ static void test_gearbox_implement_checks(void **state)
         drawbar_implement y = keep;
         double *f[] = {&y.F_i, &y.A, &y.B, &y.C, &y.width, &y.depth};
         *f[bad[i].f] = bad[i].v;
-        assert_int_equal(drawbar_implement_check(&y, msg, sizeof msg), DRAWBAR_EINVAL);
+        assert_int_equal(test_msg(drawbar_implement_check(&y, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
         assert_prefix(msg, bad[i].pfx);
-        assert_int_equal(drawbar_implement_check(&y, NULL, 0), DRAWBAR_EINVAL);
+        assert_int_equal(drawbar_implement_check(&y, NULL), DRAWBAR_EINVAL);
     }
 }
 
@@ -738,101 +739,101 @@ static void test_study_check(void **state)
     drawbar_study_spec s, x;
     char msg[400];
     drawbar_study_default(&s);
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_string_equal(msg, "");
     /* the thesis's study: five parameters on 8 levels */
     assert_int_equal(s.nparams, 5);
     assert_true(s.F_DP == 27500.0);
     assert_int_equal(drawbar_study_size(&s), 32768);
 
-    assert_int_equal(drawbar_study_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "study: missing");
     x = s;
     x.tractor.W = -1.0;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "tractor: W: ");
     x = s;
     x.soil_front.phi = 2.0;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "front soil: phi: ");
     x = s;
     x.soil_rear.n = 0.0;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "rear soil: n: ");
     x = s;
     x.options.quad_nodes = 1;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "solver options: quad_nodes");
     x = s;
     x.F_DP = 0.0;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "pull: ");
     x.pull_sweet = 1; /* the pull is not used then */
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_OK);
     x = s;
     x.nparams = 0;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "parameters: vary 1 to 8");
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     assert_int_equal(drawbar_study_size(&x), 0);
     x.nparams = DRAWBAR_STUDY_MAX_PARAMS + 1;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     assert_int_equal(drawbar_study_size(&x), 0);
     assert_int_equal(drawbar_study_size(NULL), 0);
     x = s;
     x.gradient = 3;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "gradient: ");
     x.gradient = -1;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     x = s;
     x.gradient = DRAWBAR_GRADIENT_CENTRAL;
     x.delta = 0.0;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "delta: ");
     x.delta = 0.2;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     x.delta = 0.1;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_OK);
     x = s;
     x.threads = -1;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "threads: ");
     x = s;
     memset(x.params[1].name, 'x', sizeof x.params[1].name);
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "parameters: name too long");
     x = s;
     strcpy(x.params[2].name, "wheelbase");
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EUNKNOWN);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EUNKNOWN);
     assert_prefix(msg, "wheelbase: not a tractor parameter");
     x = s;
     strcpy(x.params[3].name, x.params[0].name);
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_contains(msg, "varied twice");
     x = s;
     x.params[0].levels = 1;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_contains(msg, "number of levels");
     assert_int_equal(drawbar_study_size(&x), 0);
     x.params[0].levels = DRAWBAR_STUDY_MAX_LEVELS + 1;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     x = s;
     x.params[1].max = x.params[1].min;
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_contains(msg, "max > min");
     x = s;
     x.params[0].max = 1.0; /* K_M: the range (0, 1) is open */
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_contains(msg, "outside the parameter's range");
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     x.params[0].max = 0.8;
     x.params[0].min = NAN;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     x = s;
     strcpy(x.params[4].name, "h");
     x.params[4].min = -0.1; /* h: [0, 5] closed */
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_EINVAL);
     /* 1000^8 configurations do not fit in a size_t */
     x = s;
     const char *names[8] = {"K_M", "B", "K_W", "L", "h", "b_f", "b_r", "W"};
@@ -845,12 +846,12 @@ static void test_study_check(void **state)
     x.params[6].min = 0.4; x.params[6].max = 0.8;
     x.params[7].min = 6e4; x.params[7].max = 9e4;
     assert_int_equal(drawbar_study_size(&x), 0);
-    assert_int_equal(drawbar_study_check(&x, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "parameters: too many configurations");
     drawbar_study_result r;
-    assert_int_equal(drawbar_study_run(&x, &r), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_run(&x, &r, NULL), DRAWBAR_EINVAL);
     assert_null(r.points);
-    assert_int_equal(drawbar_study_run(&s, NULL), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_run(&s, NULL, NULL), DRAWBAR_EINVAL);
 
     /* levels: linspace with both ends exact */
     drawbar_study_param p = {"B", 2.5, 3.5, 5};
@@ -882,7 +883,7 @@ static void test_study_check(void **state)
     x.params[0].min = 1.0;
     x.params[0].max = 4.9;
     x.params[0].levels = 2;
-    assert_int_equal(drawbar_study_check(&x, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_check(&x, NULL), DRAWBAR_OK);
     assert_int_equal(drawbar_study_config(&x, 0, &t, xv), DRAWBAR_OK);
     assert_close(t.r_f, 1.5, 1e-15);
     assert_int_equal(drawbar_study_config(&x, 1, &t, xv), DRAWBAR_EINVAL); /* r_f 7.35 m */
@@ -932,13 +933,13 @@ static void calib_fixture_init(calib_fixture *f)
 static void expect(const drawbar_calib_spec *sp, const char *part)
 {
     char msg[512];
-    assert_int_equal(drawbar_calib_check(sp, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_contains(msg, part);
-    assert_int_equal(drawbar_calib_check(sp, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_calib_check(sp, NULL), DRAWBAR_EINVAL);
     /* the fit refuses it too, and leaves no arrays */
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_fit(sp, &r, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_fit(sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_null(r.model);
 }
 
@@ -955,14 +956,14 @@ static void test_calib_check(void **state)
     assert_int_equal(f.sp.profile, 1);
     assert_int_equal(f.sp.channels, 1u << DRAWBAR_CH_ETA_T);
     assert_true(f.sp.lower[DRAWBAR_CALIB_K_C] == 1e3 && f.sp.upper[DRAWBAR_CALIB_K_PHI] == 1e9);
-    assert_int_equal(drawbar_calib_check(&f.sp, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_check(&f.sp, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_string_equal(msg, "");
 
-    assert_int_equal(drawbar_calib_check(NULL, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "spec: NULL");
     drawbar_calib_result r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_validate(NULL, &r, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_validate(NULL, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "spec: NULL");
 
     calib_fixture g;
@@ -1063,7 +1064,7 @@ static void test_calib_check(void **state)
     g.sp.b = NAN;
     expect(&g.sp, "b: nan m");
     g.sp.b = 0.1;
-    assert_int_equal(drawbar_calib_check(&g.sp, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_check(&g.sp, NULL), DRAWBAR_OK);
     g.sp.fit |= 1u << DRAWBAR_CALIB_ETA_TR;
     expect(&g.sp, "eta_tr is a tractor parameter");
     g.sp.fit = 1u << DRAWBAR_CALIB_PHI;
@@ -1073,10 +1074,10 @@ static void test_calib_check(void **state)
     g.obs[1].s = -1.0;
     expect(&g.sp, "observation 1: ");
     g.obs[1].s = 0.1;
-    assert_int_equal(drawbar_calib_check(&g.sp, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_check(&g.sp, NULL), DRAWBAR_OK);
     /* validation checks the same spec, minus the fit mask */
     g.obs[1].V = -5.0;
-    assert_int_equal(drawbar_calib_validate(&g.sp, &r, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_calib_validate(&g.sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "observation 1: ");
     assert_null(r.model);
 #undef RESET

@@ -65,9 +65,9 @@ static void test_custom_parameters(void **state)
     s.progress_user = &log;
     s.threads = 0; /* the OpenMP default */
     s.F_DP = 2.0e4;
-    assert_int_equal(drawbar_study_check(&s, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_check(&s, NULL), DRAWBAR_OK);
     drawbar_study_result r;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n, 12);
     assert_int_equal(r.n_ok, 12);
     assert_int_equal(r.n_grad_ok, 12);
@@ -100,7 +100,7 @@ static void test_custom_parameters(void **state)
     s.progress_user = &log2;
     s.threads = 2;
     drawbar_study_result r2;
-    assert_int_equal(drawbar_study_run(&s, &r2), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r2, NULL), DRAWBAR_OK);
     assert_memory_equal(r2.points, r.points, r.n * sizeof *r.points);
     assert_memory_equal(r2.grad, r.grad, r.n * 9 * sizeof *r.grad);
     assert_int_equal(log2.monotone, 1);
@@ -125,7 +125,7 @@ static void test_invalid_configurations(void **state)
     s.delta = 0.05;
     s.threads = 1;
     drawbar_study_result r;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n, 6);
     size_t bad = 0;
     for (size_t i = 0; i < r.n; i++) {
@@ -170,7 +170,7 @@ static void test_invalid_configurations(void **state)
     drawbar_study_default(&s);
     s.nparams = 1;
     set_param(&s.params[0], "eta_tr", 0.9, 1.0, 2);
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n_ok, 2);
     assert_int_equal(r.grad_status[0], DRAWBAR_OK);
     assert_int_equal(r.grad_status[1], DRAWBAR_EINVAL);
@@ -189,7 +189,7 @@ static void test_zero_gradients(void **state)
     s.nparams = 1;
     set_param(&s.params[0], "tau_tr", 80.0, 120.0, 3);
     drawbar_study_result r;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n_grad_ok, 3);
     for (size_t i = 0; i < r.n; i++) {
         for (int k = 0; k < 3; k++)
@@ -201,7 +201,7 @@ static void test_zero_gradients(void **state)
     drawbar_study_result_free(&r);
     /* no gradients at all */
     s.gradient = DRAWBAR_GRADIENT_NONE;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_null(r.grad);
     assert_int_equal(r.n_grad_ok, 0);
     assert_int_equal(drawbar_study_cosines(&r, c), DRAWBAR_EINVAL);

@@ -20,6 +20,7 @@
 #include <cmocka.h>
 
 #include "drawbar.h"
+#include "test_errmsg.h"
 
 static void small_spec(drawbar_study_spec *s, int levels)
 {
@@ -38,9 +39,9 @@ static void test_default_study(void **state)
     assert_int_equal(drawbar_study_size(&s), 32768);
     drawbar_study_result r1, r2;
     s.threads = 1;
-    assert_int_equal(drawbar_study_run(&s, &r1), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r1, NULL), DRAWBAR_OK);
     s.threads = 2;
-    assert_int_equal(drawbar_study_run(&s, &r2), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r2, NULL), DRAWBAR_OK);
     assert_int_equal(r1.n, 32768);
     assert_int_equal(r1.n_ok, 32768);
     assert_int_equal(r1.n_grad_ok, 32768);
@@ -85,9 +86,9 @@ static void test_gradient_methods_agree(void **state)
     small_spec(&s, 3);
     drawbar_study_result ri, rc;
     s.gradient = DRAWBAR_GRADIENT_IMPLICIT;
-    assert_int_equal(drawbar_study_run(&s, &ri), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &ri, NULL), DRAWBAR_OK);
     s.gradient = DRAWBAR_GRADIENT_CENTRAL;
-    assert_int_equal(drawbar_study_run(&s, &rc), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &rc, NULL), DRAWBAR_OK);
     assert_int_equal(ri.n, 243);
     assert_int_equal(ri.n_grad_ok, 243);
     assert_int_equal(rc.n_grad_ok, 243);
@@ -362,28 +363,28 @@ static void test_spec(void **state)
     drawbar_study_spec s;
     char msg[256];
     drawbar_study_default(&s);
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     strcpy(s.params[1].name, "wheelbase");
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_EUNKNOWN);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EUNKNOWN);
     assert_non_null(strstr(msg, "wheelbase"));
     drawbar_study_default(&s);
     s.params[0].min = 0.9;
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     drawbar_study_default(&s);
     s.params[0].max = 1.2; /* K_M < 1 */
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     drawbar_study_default(&s);
     s.params[2].levels = 1;
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_int_equal(drawbar_study_size(&s), 0);
     drawbar_study_default(&s);
     strcpy(s.params[4].name, "K_M");
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     drawbar_study_default(&s);
     s.F_DP = 0.0;
-    assert_int_equal(drawbar_study_check(&s, msg, sizeof msg), DRAWBAR_EINVAL);
+    assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     drawbar_study_result r;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_EINVAL);
 
     /* derived parameters are applied after primaries: K_W uses the varied
      * r_r whatever the order given */
@@ -414,7 +415,7 @@ static void test_spec(void **state)
     s.params[0].max = 90e3;
     s.params[0].levels = 6;
     s.gradient = DRAWBAR_GRADIENT_NONE;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n, 6);
     assert_int_equal(r.status[0], DRAWBAR_ENOEQUIL);
     assert_int_equal(r.status[5], DRAWBAR_OK);
@@ -431,7 +432,7 @@ static void test_sweet_study(void **state)
     small_spec(&s, 2);
     s.pull_sweet = 1;
     drawbar_study_result r;
-    assert_int_equal(drawbar_study_run(&s, &r), DRAWBAR_OK);
+    assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n_ok, 32);
     for (size_t i = 0; i < r.n; i++)
         assert_true(fabs(r.points[i].deta_T_dF) * r.points[i].F_DP < 1e-6);

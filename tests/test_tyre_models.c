@@ -198,7 +198,7 @@ static void test_models_solve(void **state)
     drawbar_point p;
     assert_int_equal(drawbar_solve(ws, &t, &no_ci, &no_ci, 27.5e3, NULL, &p), DRAWBAR_EINVAL);
     t.wheel_model = 99;
-    assert_int_equal(drawbar_tractor_check(&t, NULL, 0), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_tractor_check(&t, NULL), DRAWBAR_EINVAL);
     assert_string_equal(drawbar_wheel_model_name(DRAWBAR_WHEEL_ZOZ), "zoz");
     assert_int_equal(drawbar_wheel_model_index("wismer-luth"), DRAWBAR_WHEEL_WISMER_LUTH);
     assert_int_equal(drawbar_wheel_model_index("nope"), -1);
@@ -241,7 +241,7 @@ static void test_models_default_study(void **state)
         spec.tractor.wheel_model = m;
         drawbar_study_result res;
         memset(&res, 0, sizeof res);
-        assert_int_equal(drawbar_study_run(&spec, &res), DRAWBAR_OK);
+        assert_int_equal(drawbar_study_run(&spec, &res, NULL), DRAWBAR_OK);
         printf("study %-12s %zu of %zu solved, %zu gradients, max residual %.1e, %.2f s\n",
                drawbar_wheel_model_name(m), res.n_ok, res.n, res.n_grad_ok,
                res.max_residual, res.sweep_seconds + res.gradient_seconds);
