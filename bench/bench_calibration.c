@@ -72,7 +72,7 @@ int bench_calibration(FILE *out)
         sp.channels = 1u << DRAWBAR_CH_ETA_T | 1u << DRAWBAR_CH_S_R;
         if (run == 1)
             sp.fit = (1u << DRAWBAR_CALIB_NPARAMS) - 1u;
-        drawbar_calib_result r;
+        drawbar_calib_result r = {0};
         memset(&r, 0, sizeof r);
         char msg[256];
         int st = test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg);

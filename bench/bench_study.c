@@ -51,7 +51,7 @@ int bench_study(FILE *out)
     for (int threads = 1; threads <= 2; threads++) {
         spec.threads = threads;
         for (int r = 0; r < REPEAT; r++) {
-            drawbar_study_result res;
+            drawbar_study_result res = {0};
             int rc = drawbar_study_run(&spec, &res, NULL);
             if (rc != DRAWBAR_OK) {
                 fprintf(out, "study sweep: %s\n", drawbar_strerror(rc));

@@ -627,7 +627,7 @@ int cli_study_run(int argc, char **argv, FILE *out)
         spec.progress = progress_bar;
         spec.progress_user = &ps;
     }
-    drawbar_study_result res;
+    drawbar_study_result res = {0};
     memset(&res, 0, sizeof res);
     rc = drawbar_study_run(&spec, &res, &cerr_);
     if (rc != DRAWBAR_OK)

@@ -703,7 +703,8 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
 {
     int rc;
     if (!spec)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "spec", NULL, "NULL");
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "spec", NULL,
+                             "no calibration spec given (NULL pointer)");
     if (spec->kind != DRAWBAR_CALIB_TRACTOR && spec->kind != DRAWBAR_CALIB_WHEEL)
         return dbi_error_num(err, DRAWBAR_EINVAL, "kind", spec->kind, "%d is neither tractor (0) nor wheel (1)",
                     spec->kind);

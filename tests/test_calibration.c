@@ -120,7 +120,7 @@ static void test_noiseless_round_trip(void **state)
     maxxum_spec(&sp, &t, &s, obs);
     sp.starts = 2;
     sp.profile = 0;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[512];
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
@@ -151,7 +151,7 @@ static void test_maxxum_one_percent_noise(void **state)
     make_obs(obs, F, eta, 0.01, &g);
     drawbar_calib_spec sp;
     maxxum_spec(&sp, &t, &s, obs);
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[512];
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
@@ -198,7 +198,7 @@ static void test_coverage(void **state)
         drawbar_calib_spec sp;
         maxxum_spec(&sp, &t, &s, obs);
         sp.starts = 6;
-        drawbar_calib_result r;
+        drawbar_calib_result r = {0};
         memset(&r, 0, sizeof r);
         assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
         for (int k = 0; k < DRAWBAR_CALIB_NPARAMS; k++) {
@@ -233,7 +233,7 @@ static void test_threads_do_not_change_result(void **state)
     maxxum_spec(&sp, &t, &s, obs);
     sp.starts = 4;
     sp.profile = 0;
-    drawbar_calib_result r1, r2;
+    drawbar_calib_result r1 = {0}, r2 = {0};
     memset(&r1, 0, sizeof r1);
     memset(&r2, 0, sizeof r2);
     sp.threads = 1;
@@ -264,7 +264,7 @@ static void test_point_above_traction_limit(void **state)
     sp.soil.phi = 0.35;
     sp.soil.c = 5e3;
     sp.fit |= 1u << DRAWBAR_CALIB_PHI | 1u << DRAWBAR_CALIB_C;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     assert_int_equal(drawbar_calib_validate(&sp, &r, NULL), DRAWBAR_OK);
     assert_true(r.n_above_limit > 0);
@@ -319,7 +319,7 @@ static void test_wheel_round_trip(void **state)
     sp.channels = 1u << DRAWBAR_CH_H | 1u << DRAWBAR_CH_M;
     sp.fit = 1u << DRAWBAR_CALIB_PHI | 1u << DRAWBAR_CALIB_J_0;
     sp.starts = 3;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[256];
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
@@ -346,7 +346,7 @@ static void test_nine_parameters_flags(void **state)
     maxxum_spec(&sp, &t, &s, obs);
     sp.fit = (1u << DRAWBAR_CALIB_NPARAMS) - 1u;
     sp.starts = 4;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
     assert_true(r.R2[DRAWBAR_CH_ETA_T] > 0.99);
@@ -409,7 +409,7 @@ static void test_check_errors(void **state)
     assert_int_equal(test_msg(drawbar_calib_check(&sp, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_non_null(strstr(msg, "observation 4"));
 
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_null(r.model);
@@ -485,7 +485,7 @@ static void test_published_wheel_fit(void **state)
     sp.channels = 1u << DRAWBAR_CH_H | 1u << DRAWBAR_CH_M | 1u << DRAWBAR_CH_Z;
     sp.fit = 1u << DRAWBAR_CALIB_K_PHI | 1u << DRAWBAR_CALIB_PHI
              | 1u << DRAWBAR_CALIB_J_0;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[256];
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);

@@ -180,7 +180,7 @@ static void test_every_status(void **state)
     drawbar_study_spec spec;
     drawbar_study_default(&spec);
     spec.threads = 1;
-    drawbar_study_result res;
+    drawbar_study_result res = {0};
     memset(&res, 0, sizeof res);
     fail_after(0);
     rc = drawbar_study_run(&spec, &res, NULL);
@@ -245,7 +245,7 @@ static int body_study(int expect_failure)
 {
     drawbar_study_spec spec;
     small_study(&spec);
-    drawbar_study_result res;
+    drawbar_study_result res = {0};
     memset(&res, 0, sizeof res);
     int rc = drawbar_study_run(&spec, &res, NULL);
     int ok = expect_failure ? rc == DRAWBAR_ENOMEM : rc == DRAWBAR_OK && res.n == 4;

@@ -92,7 +92,7 @@ static void test_validate_wheel(void **state)
     wheel_spec(&sp, &s, obs, NW + 2);
     sp.channels |= 1u << DRAWBAR_CH_Z;
     sp.scale[DRAWBAR_CH_H] = 5.0; /* N: given */
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[256];
     assert_int_equal(test_msg(drawbar_calib_validate(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
@@ -146,7 +146,7 @@ static void test_one_parameter_profile(void **state)
     wheel_spec(&sp, &start, obs, NW);
     sp.fit = 1u << DRAWBAR_CALIB_PHI;
     sp.profile = 1;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[256];
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
@@ -191,7 +191,7 @@ static void test_optimum_on_bound(void **state)
     sp.lower[DRAWBAR_CALIB_C] = 0.0;
     sp.upper[DRAWBAR_CALIB_C] = 2e4;
     sp.profile = 1;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
     double range = sp.upper[DRAWBAR_CALIB_C] - sp.lower[DRAWBAR_CALIB_C];

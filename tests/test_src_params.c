@@ -148,7 +148,7 @@ static void test_soil_names_and_combination(void **state)
     assert_int_equal(test_msg(drawbar_soil_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_string_equal(msg, "");
     assert_int_equal(test_msg(drawbar_soil_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "soil: missing");
+    assert_prefix(msg, "soil: no soil given");
     assert_int_equal(drawbar_soil_check(NULL, NULL), DRAWBAR_EINVAL);
 
     /* presets: every one valid, names unique; unknown names refused */
@@ -310,7 +310,7 @@ static void test_tractor_whole_checks(void **state)
     assert_int_equal(test_msg(drawbar_tractor_check(&t, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_string_equal(msg, "");
     assert_int_equal(test_msg(drawbar_tractor_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "tractor: missing");
+    assert_prefix(msg, "tractor: no tractor given");
     assert_int_equal(drawbar_tractor_check(NULL, NULL), DRAWBAR_EINVAL);
 
     drawbar_tractor u = t;
@@ -565,7 +565,7 @@ static void test_engine_checks(void **state)
     drawbar_engine e = simple_engine(), x;
     assert_int_equal(test_msg(drawbar_engine_check(&e, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_int_equal(test_msg(drawbar_engine_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "engine: missing");
+    assert_prefix(msg, "engine: no engine given");
     drawbar_engine_init(NULL); /* accepted */
     drawbar_engine z;
     drawbar_engine_init(&z);
@@ -654,7 +654,7 @@ static void test_gearbox_implement_checks(void **state)
     strcpy(g.name[1], "2");
     assert_int_equal(test_msg(drawbar_gearbox_check(&g, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_int_equal(test_msg(drawbar_gearbox_check(NULL, &t, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "ratios: 0 gears");
+    assert_prefix(msg, "gearbox: no gearbox given");
     assert_int_equal(drawbar_gearbox_check(NULL, NULL, NULL), DRAWBAR_EINVAL);
     drawbar_gearbox x = g;
     x.ngears = 0;
@@ -709,7 +709,7 @@ static void test_gearbox_implement_checks(void **state)
     assert_int_equal(drawbar_implement_from_d497(Fi, -A, B, C, w, d, &imp), DRAWBAR_EINVAL);
     assert_memory_equal(&imp, &keep, sizeof imp);
     assert_int_equal(test_msg(drawbar_implement_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "implement: missing");
+    assert_prefix(msg, "implement: no implement given");
     struct {
         int f;
         double v;
@@ -747,7 +747,7 @@ static void test_study_check(void **state)
     assert_int_equal(drawbar_study_size(&s), 32768);
 
     assert_int_equal(test_msg(drawbar_study_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "study: missing");
+    assert_prefix(msg, "study: no study given");
     x = s;
     x.tractor.W = -1.0;
     assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
@@ -848,7 +848,7 @@ static void test_study_check(void **state)
     assert_int_equal(drawbar_study_size(&x), 0);
     assert_int_equal(test_msg(drawbar_study_check(&x, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_prefix(msg, "parameters: too many configurations");
-    drawbar_study_result r;
+    drawbar_study_result r = {0};
     assert_int_equal(drawbar_study_run(&x, &r, NULL), DRAWBAR_EINVAL);
     assert_null(r.points);
     assert_int_equal(drawbar_study_run(&s, NULL, NULL), DRAWBAR_EINVAL);
@@ -937,7 +937,7 @@ static void expect(const drawbar_calib_spec *sp, const char *part)
     assert_contains(msg, part);
     assert_int_equal(drawbar_calib_check(sp, NULL), DRAWBAR_EINVAL);
     /* the fit refuses it too, and leaves no arrays */
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     assert_int_equal(test_msg(drawbar_calib_fit(sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
     assert_null(r.model);
@@ -960,11 +960,11 @@ static void test_calib_check(void **state)
     assert_string_equal(msg, "");
 
     assert_int_equal(test_msg(drawbar_calib_check(NULL, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "spec: NULL");
-    drawbar_calib_result r;
+    assert_prefix(msg, "spec: no calibration spec given");
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     assert_int_equal(test_msg(drawbar_calib_validate(NULL, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    assert_prefix(msg, "spec: NULL");
+    assert_prefix(msg, "spec: no calibration spec given");
 
     calib_fixture g;
 #define RESET() (g = f, g.sp.tractors = g.t, g.sp.obs = g.obs)

@@ -66,7 +66,7 @@ static void test_custom_parameters(void **state)
     s.threads = 0; /* the OpenMP default */
     s.F_DP = 2.0e4;
     assert_int_equal(drawbar_study_check(&s, NULL), DRAWBAR_OK);
-    drawbar_study_result r;
+    drawbar_study_result r = {0};
     assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n, 12);
     assert_int_equal(r.n_ok, 12);
@@ -99,7 +99,7 @@ static void test_custom_parameters(void **state)
     progress_log log2 = {0, 0, 0, 1};
     s.progress_user = &log2;
     s.threads = 2;
-    drawbar_study_result r2;
+    drawbar_study_result r2 = {0};
     assert_int_equal(drawbar_study_run(&s, &r2, NULL), DRAWBAR_OK);
     assert_memory_equal(r2.points, r.points, r.n * sizeof *r.points);
     assert_memory_equal(r2.grad, r.grad, r.n * 9 * sizeof *r.grad);
@@ -124,7 +124,7 @@ static void test_invalid_configurations(void **state)
     s.gradient = DRAWBAR_GRADIENT_CENTRAL;
     s.delta = 0.05;
     s.threads = 1;
-    drawbar_study_result r;
+    drawbar_study_result r = {0};
     assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n, 6);
     size_t bad = 0;
@@ -188,7 +188,7 @@ static void test_zero_gradients(void **state)
     drawbar_study_default(&s);
     s.nparams = 1;
     set_param(&s.params[0], "tau_tr", 80.0, 120.0, 3);
-    drawbar_study_result r;
+    drawbar_study_result r = {0};
     assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n_grad_ok, 3);
     for (size_t i = 0; i < r.n; i++) {

@@ -37,7 +37,7 @@ static void test_default_study(void **state)
     drawbar_study_spec s;
     drawbar_study_default(&s);
     assert_int_equal(drawbar_study_size(&s), 32768);
-    drawbar_study_result r1, r2;
+    drawbar_study_result r1 = {0}, r2 = {0};
     s.threads = 1;
     assert_int_equal(drawbar_study_run(&s, &r1, NULL), DRAWBAR_OK);
     s.threads = 2;
@@ -84,7 +84,7 @@ static void test_gradient_methods_agree(void **state)
     (void)state;
     drawbar_study_spec s;
     small_spec(&s, 3);
-    drawbar_study_result ri, rc;
+    drawbar_study_result ri = {0}, rc = {0};
     s.gradient = DRAWBAR_GRADIENT_IMPLICIT;
     assert_int_equal(drawbar_study_run(&s, &ri, NULL), DRAWBAR_OK);
     s.gradient = DRAWBAR_GRADIENT_CENTRAL;
@@ -171,7 +171,7 @@ static void test_cosine_medians(void **state)
 {
     (void)state;
     for (size_t n = 1; n <= 40; n++) {
-        drawbar_study_result r;
+        drawbar_study_result r = {0};
         memset(&r, 0, sizeof r);
         r.n = n;
         r.nparams = 2;
@@ -383,7 +383,7 @@ static void test_spec(void **state)
     drawbar_study_default(&s);
     s.F_DP = 0.0;
     assert_int_equal(test_msg(drawbar_study_check(&s, TEST_ERR), msg, sizeof msg), DRAWBAR_EINVAL);
-    drawbar_study_result r;
+    drawbar_study_result r = {0};
     assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_EINVAL);
 
     /* derived parameters are applied after primaries: K_W uses the varied
@@ -431,7 +431,7 @@ static void test_sweet_study(void **state)
     drawbar_study_spec s;
     small_spec(&s, 2);
     s.pull_sweet = 1;
-    drawbar_study_result r;
+    drawbar_study_result r = {0};
     assert_int_equal(drawbar_study_run(&s, &r, NULL), DRAWBAR_OK);
     assert_int_equal(r.n_ok, 32);
     for (size_t i = 0; i < r.n; i++)

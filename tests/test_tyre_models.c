@@ -239,7 +239,7 @@ static void test_models_default_study(void **state)
         drawbar_study_spec spec;
         drawbar_study_default(&spec);
         spec.tractor.wheel_model = m;
-        drawbar_study_result res;
+        drawbar_study_result res = {0};
         memset(&res, 0, sizeof res);
         assert_int_equal(drawbar_study_run(&spec, &res, NULL), DRAWBAR_OK);
         printf("study %-12s %zu of %zu solved, %zu gradients, max residual %.1e, %.2f s\n",
