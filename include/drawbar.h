@@ -155,7 +155,7 @@ typedef struct {
     const char *description; /* one line, for help and for file comments */
     double min, max;         /* physical range of the SI value */
     int min_open, max_open;  /* 1: the bound itself is not allowed */
-    int kind;                /* enum drawbar_param_kind */
+    enum drawbar_param_kind kind; /* primary, alias or derived */
     const char *dimension;   /* unit family accepted on input: "length",
                                 "force", "mass", "pressure", "angle",
                                 "ratio" (accepts %), "none", "modulus"
@@ -793,7 +793,7 @@ DRAWBAR_API void drawbar_calib_default(drawbar_calib_spec *spec);
  * fitted mask (eta_tr not with wheel data), bounds inside the parameters'
  * ranges with the start inside them, channels of the data's kind, more
  * residuals than fitted parameters.  DRAWBAR_EINVAL with
- * "what: why" in msg. */
+ * a report in *err (key, value, "key: why"; err may be NULL). */
 DRAWBAR_API int drawbar_calib_check(const drawbar_calib_spec *spec, drawbar_error *err);
 
 /* Correlation above which two fitted parameters are reported as not
@@ -992,7 +992,8 @@ DRAWBAR_API void drawbar_engine_init(drawbar_engine *e);
 /* Check an engine: point count, finite positive increasing speeds,
  * positive torques, rated speed = last speed, high idle above it, a valid
  * fuel model and map (positive finite sfc).  DRAWBAR_EINVAL with
- * "field: what is wrong and what is allowed" in msg. */
+ * a report in *err: key = the field, value, "field: what is wrong and what
+ * is allowed". */
 DRAWBAR_API int drawbar_engine_check(const drawbar_engine *e, drawbar_error *err);
 
 /* Check a gearbox (1..MAX gears, finite positive ratios, non-empty names)
@@ -1339,7 +1340,8 @@ DRAWBAR_API void drawbar_study_default(drawbar_study_spec *spec);
 
 /* Check a spec: known, distinct, numeric parameter names, ranges inside the
  * parameters' physical ranges, level counts, pull, delta, soils, tractor.
- * DRAWBAR_EINVAL / DRAWBAR_EUNKNOWN with "what: why" in msg. */
+ * DRAWBAR_EINVAL / DRAWBAR_EUNKNOWN with a report in *err (key, value,
+ * "key: why"; err may be NULL). */
 DRAWBAR_API int drawbar_study_check(const drawbar_study_spec *spec, drawbar_error *err);
 
 /* Number of configurations of a spec (product of the level counts), 0 for
