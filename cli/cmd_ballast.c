@@ -501,8 +501,9 @@ int cmd_ballast(int argc, char **argv)
         if (rc == DRAWBAR_OK) {
             have_pres = 1;
         } else if (rc != DRAWBAR_ENOEQUIL) {
+            drawbar_error serr = *drawbar_solver_error(ws);
             drawbar_solver_free(ws);
-            return cli_status_exit(rc, "ballast: tyre pressure");
+            return cli_status_exit_e(rc, "ballast: tyre pressure", &serr);
         }
     }
     drawbar_solver_free(ws);

@@ -404,8 +404,9 @@ int cmd_compare(int argc, char **argv)
                           name);
             return CLI_EXIT_NOEQUIL;
         }
+        drawbar_error serr = *drawbar_solver_error(solver);
         drawbar_solver_free(solver);
-        return cli_status_exit(rc, what);
+        return cli_status_exit_e(rc, what, &serr);
     }
     drawbar_solver_free(solver);
 

@@ -154,11 +154,12 @@ int cmd_compare_drive(int argc, char **argv)
             F_circ = 0.5 * (a0 + b0);
         }
     }
+    drawbar_error serr = *drawbar_solver_error(ws);
     drawbar_solver_free(ws);
     if (rc != DRAWBAR_OK) {
         free(pm);
         free(p2);
-        return cli_status_exit(rc, "compare-drive");
+        return cli_status_exit_e(rc, "compare-drive", &serr);
     }
 
     if (format == CLI_FORMAT_CSV) {

@@ -631,7 +631,7 @@ int cli_study_run(int argc, char **argv, FILE *out)
     memset(&res, 0, sizeof res);
     rc = drawbar_study_run(&spec, &res, &cerr_);
     if (rc != DRAWBAR_OK)
-        return cli_status_exit(rc, "study");
+        return cli_status_exit_e(rc, "study", &cerr_);
     int np = spec.nparams;
     double t_sweep = now_seconds();
 
