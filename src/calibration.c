@@ -698,21 +698,101 @@ static void profiles(const drawbar_calib_spec *spec, const fitctx *c,
 
 /* ---- checking a spec ------------------------------------------------------ */
 
-static int check_common(const drawbar_calib_spec *spec, unsigned fit,
+#define EV(key, value, ...) dbi_error_num(err, DRAWBAR_EINVAL, key, value, __VA_ARGS__)
+#define ES(key, ...) dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, key, NULL, __VA_ARGS__)
+
+/* The observations of check_common: test indices, inputs, measured values;
+ * *nres gets the number of measured values in the channels in use. */
+static int check_obs(const drawbar_calib_spec *spec, size_t *nres,
+                     drawbar_error *err)
+{
+    size_t chcount[NCH] = {0};
+    char key[64];
+    *nres = 0;
+    for (size_t i = 0; i < spec->nobs; i++) {
+        const drawbar_calib_obs *o = &spec->obs[i];
+        snprintf(key, sizeof key, "observation %zu", i);
+        if (o->test < 0 || o->test >= spec->ntests)
+            return EV(key, o->test, "test %d is not 0..%d", o->test,
+                      spec->ntests - 1);
+        if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
+            if (!(o->F_DP > 0 && isfinite(o->F_DP)))
+                return EV(key, o->F_DP, "F_DP = %g N, a drawbar test point "
+                          "needs a positive pull", o->F_DP);
+        } else if (!(o->V > 0 && isfinite(o->V)) || !(o->s > -1.0 && o->s <= 1.0)) {
+            return EV(key, !(o->V > 0 && isfinite(o->V)) ? o->V : o->s,
+                      "W = %g N, s = %g: need a positive load and -1 < s <= 1",
+                      o->V, o->s);
+        }
+        for (int ch = 0; ch < NCH; ch++) {
+            if (!(spec->channels >> ch & 1u))
+                continue;
+            if (isinf(o->y[ch]))
+                return EV(key, o->y[ch], "%s is infinite", channel_names[ch]);
+            if (isfinite(o->y[ch])) {
+                (*nres)++;
+                chcount[ch]++;
+            }
+        }
+    }
+    for (int ch = 0; ch < NCH; ch++) {
+        if ((spec->channels >> ch & 1u) && chcount[ch] == 0) {
+            snprintf(key, sizeof key, "channel %s", channel_names[ch]);
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, key,
+                                 channel_names[ch], "no observation measured it");
+        }
+    }
+    return DRAWBAR_OK;
+}
+
+/* The bounds of fitted parameter k of check_common, with the start x0. */
+static int check_bounds(const drawbar_calib_spec *spec, int k, double x0,
                         drawbar_error *err)
 {
+    const char *name = param_names[k];
+    double lo = spec->lower[k], hi = spec->upper[k];
+    if (!(isfinite(lo) && isfinite(hi) && lo < hi))
+        return EV(name, isfinite(lo) ? hi : lo, "bounds %g .. %g: need finite "
+                  "lower < upper", lo, hi);
+    /* both bounds must give a valid soil / eta_tr */
+    if (k == DRAWBAR_CALIB_ETA_TR) {
+        if (!(lo > 0 && hi < 1.0))
+            return EV("eta_tr", lo > 0 ? hi : lo, "bounds %g .. %g: need "
+                      "0 < lower < upper < 1 (a transmission efficiency)", lo, hi);
+    } else {
+        size_t nt;
+        const drawbar_param *tab = drawbar_soil_params(&nt);
+        for (size_t q = 0; q < nt; q++) {
+            const drawbar_param *t = &tab[q];
+            if (strcmp(t->name, name) != 0)
+                continue;
+            int bad_lo = lo < t->min || (t->min_open && lo == t->min);
+            int bad_hi = hi > t->max || (t->max_open && hi == t->max);
+            if (bad_lo || bad_hi)
+                return EV(name, bad_lo ? lo : hi, "bounds %g .. %g are outside "
+                          "its physical range %s%g .. %g%s (%s)", lo, hi,
+                          t->min_open ? "(" : "[", t->min, t->max,
+                          t->max_open ? ")" : "]", t->description);
+        }
+    }
+    if (!(x0 >= lo && x0 <= hi))
+        return EV(name, x0, "start value %g is outside its bounds %g .. %g",
+                  x0, lo, hi);
+    return DRAWBAR_OK;
+}
+
+/* What a spec needs for a fit (fit != 0) or a validation (fit == 0). */
+static int check_spec(const drawbar_calib_spec *spec, unsigned fit,
+                      drawbar_error *err)
+{
     int rc;
-    if (!spec)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "spec", NULL,
-                             "no calibration spec given (NULL pointer)");
-    if (spec->kind != DRAWBAR_CALIB_TRACTOR && spec->kind != DRAWBAR_CALIB_WHEEL)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "kind", spec->kind, "%d is neither tractor (0) nor wheel (1)",
-                    spec->kind);
+    if ((int)spec->kind != DRAWBAR_CALIB_TRACTOR && (int)spec->kind != DRAWBAR_CALIB_WHEEL)
+        return EV("kind", (int)spec->kind, "%d is neither tractor (0) nor wheel (1)",
+                  (int)spec->kind);
     if (spec->ntests < 1)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "ntests", spec->ntests, "%d, need at least one test",
-                    spec->ntests);
+        return EV("ntests", spec->ntests, "%d, need at least one test", spec->ntests);
     if (spec->nobs == 0 || !spec->obs)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "observations", NULL, "none");
+        return ES("observations", "none");
     if ((rc = drawbar_soil_check(&spec->soil, err)) != DRAWBAR_OK)
         return dbi_error_prefix(err, rc, "start soil: ");
     if ((rc = drawbar_options_check(&spec->options, err)) != DRAWBAR_OK)
@@ -720,69 +800,44 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
     unsigned kindmask = spec->kind == DRAWBAR_CALIB_TRACTOR
                       ? DRAWBAR_CH_TRACTOR_MASK : DRAWBAR_CH_WHEEL_MASK;
     if (spec->channels == 0 || (spec->channels & ~kindmask))
-        return dbi_error_num(err, DRAWBAR_EINVAL, "channels", spec->channels, "mask 0x%x: use eta_T, s_f, s_r, K_T, "
-                    "M_f, M_r for tractor tests, H, M, z for wheel tests",
-                    spec->channels);
+        return EV("channels", spec->channels, "mask 0x%x: use eta_T, s_f, s_r, "
+                  "K_T, M_f, M_r for tractor tests, H, M, z for wheel tests",
+                  spec->channels);
     if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
         if (!spec->tractors)
-            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "tractors", NULL, "NULL");
+            return ES("tractors", "no tractors given (NULL pointer)");
         for (int t = 0; t < spec->ntests; t++)
             if ((rc = drawbar_tractor_check(&spec->tractors[t], err)) != DRAWBAR_OK)
                 return dbi_error_prefix(err, rc, "tractor of test %d: ", t);
         if (spec->eta_tr > 0 && !(spec->eta_tr < 1.0))
-            return dbi_error_num(err, DRAWBAR_EINVAL, "eta_tr", spec->eta_tr, "%g must be below 1",
-                        spec->eta_tr);
+            return EV("eta_tr", spec->eta_tr, "%g must be below 1", spec->eta_tr);
     } else {
         if (!(spec->r > 0 && isfinite(spec->r)))
-            return dbi_error_num(err, DRAWBAR_EINVAL, "r", spec->r, "%g m, the wheel radius must be positive",
-                        spec->r);
+            return EV("r", spec->r, "%g m, the wheel radius must be positive",
+                      spec->r);
         if (!(spec->b > 0 && isfinite(spec->b)))
-            return dbi_error_num(err, DRAWBAR_EINVAL, "b", spec->b, "%g m, the wheel width must be positive",
-                        spec->b);
+            return EV("b", spec->b, "%g m, the wheel width must be positive",
+                      spec->b);
         if (fit >> DRAWBAR_CALIB_ETA_TR & 1u)
             return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "fit", "eta_tr",
-                                 "eta_tr is a tractor parameter and "
-                        "cannot be fitted to single-wheel data");
+                                 "eta_tr is a tractor parameter and cannot be "
+                                 "fitted to single-wheel data");
     }
     if (fit & ~((1u << NP) - 1u))
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "fit", NULL, "mask 0x%x has unknown bits", fit);
+        return EV("fit", fit, "mask 0x%x has unknown bits", fit);
+    return DRAWBAR_OK;
+}
+
+static int check_common(const drawbar_calib_spec *spec, unsigned fit,
+                        drawbar_error *err)
+{
+    int rc;
     size_t nres = 0;
-    size_t chcount[NCH] = {0};
-    for (size_t i = 0; i < spec->nobs; i++) {
-        const drawbar_calib_obs *o = &spec->obs[i];
-        if (o->test < 0 || o->test >= spec->ntests) {
-            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: test %d is not 0..%d", i,
-                         o->test, spec->ntests - 1);
-        }
-        if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
-            if (!(o->F_DP > 0 && isfinite(o->F_DP))) {
-                return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: F_DP = %g N, a "
-                             "drawbar test point needs a positive pull", i,
-                             o->F_DP);
-            }
-        } else if (!(o->V > 0 && isfinite(o->V)) || !(o->s > -1.0 && o->s <= 1.0)) {
-            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: W = %g N, s = %g: need a "
-                         "positive load and -1 < s <= 1", i, o->V, o->s);
-        }
-        for (int ch = 0; ch < NCH; ch++) {
-            if (!(spec->channels >> ch & 1u))
-                continue;
-            if (isinf(o->y[ch])) {
-                return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "observation %zu: %s is infinite", i,
-                             channel_names[ch]);
-            }
-            if (isfinite(o->y[ch])) {
-                nres++;
-                chcount[ch]++;
-            }
-        }
-    }
-    for (int ch = 0; ch < NCH; ch++) {
-        if ((spec->channels >> ch & 1u) && chcount[ch] == 0) {
-            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "channel %s: no observation measured it",
-                         channel_names[ch]);
-        }
-    }
+    if (!spec)
+        return ES("spec", "no calibration spec given (NULL pointer)");
+    if ((rc = check_spec(spec, fit, err)) != DRAWBAR_OK
+        || (rc = check_obs(spec, &nres, err)) != DRAWBAR_OK)
+        return rc;
     int p = 0;
     double x0[NP];
     double eta0 = spec->eta_tr > 0 ? spec->eta_tr
@@ -793,53 +848,24 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
         if (!(fit >> k & 1u))
             continue;
         p++;
-        double lo = spec->lower[k], hi = spec->upper[k];
-        if (!(isfinite(lo) && isfinite(hi) && lo < hi)) {
-            return dbi_error_num(err, DRAWBAR_EINVAL, param_names[k], isfinite(lo) ? hi : lo,
-                                 "bounds %g .. %g: need finite lower < upper", lo, hi);
-        }
-        /* both bounds must give a valid soil / eta_tr */
-        int bad = 0;
-        if (k == DRAWBAR_CALIB_ETA_TR) {
-            bad = !(lo > 0 && hi < 1.0);
-        } else {
-            size_t nt;
-            const drawbar_param *tab = drawbar_soil_params(&nt);
-            for (size_t q = 0; q < nt; q++) {
-                if (strcmp(tab[q].name, param_names[k]) != 0)
-                    continue;
-                bad = lo < tab[q].min || (tab[q].min_open && lo == tab[q].min)
-                   || hi > tab[q].max || (tab[q].max_open && hi == tab[q].max);
-                if (bad) {
-                    return dbi_error_num(err, DRAWBAR_EINVAL, param_names[k], lo, "bounds %g .. %g are outside "
-                                 "its physical range %s%g .. %g%s", lo, hi,
-                                 tab[q].min_open ? "(" : "[", tab[q].min,
-                                 tab[q].max, tab[q].max_open ? ")" : "]");
-                }
-            }
-        }
-        if (bad) {
-            return dbi_error_num(err, DRAWBAR_EINVAL, "eta_tr", lo, "bounds %g .. %g: "
-                                 "need 0 < lower < upper < 1", lo, hi);
-        }
-        if (!(x0[k] >= lo && x0[k] <= hi)) {
-            return dbi_error_num(err, DRAWBAR_EINVAL, param_names[k], x0[k], "start value %g "
-                                 "is outside its bounds %g .. %g", x0[k], lo, hi);
-        }
+        if ((rc = check_bounds(spec, k, x0[k], err)) != DRAWBAR_OK)
+            return rc;
     }
-    if (fit && nres <= (size_t)p) {
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "%zu measured values cannot determine %d "
-                     "parameters: need more observations than fitted "
-                     "parameters", nres, p);
-    }
+    if (fit && nres <= (size_t)p)
+        return EV("observations", (double)nres, "%zu measured values cannot "
+                  "determine %d parameters: need more observations than "
+                  "fitted parameters", nres, p);
     if (spec->starts < 1 || spec->starts > 256)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "starts", spec->starts, "%d, allowed 1 .. 256", spec->starts);
+        return EV("starts", spec->starts, "%d, allowed 1 .. 256", spec->starts);
     if (spec->max_fev < 1)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "max_fev", spec->max_fev, "%d, must be positive", spec->max_fev);
+        return EV("max_fev", spec->max_fev, "%d, must be positive", spec->max_fev);
     if (spec->threads < 0)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "threads", spec->threads, "%d, must be >= 0", spec->threads);
+        return EV("threads", spec->threads, "%d, must be >= 0", spec->threads);
     return DRAWBAR_OK;
 }
+
+#undef EV
+#undef ES
 
 int drawbar_calib_check(const drawbar_calib_spec *spec, drawbar_error *err)
 {

@@ -994,7 +994,7 @@ static void test_calib_check(void **state)
     expect(&g.sp, "channels: mask 0x40");
     RESET();
     g.sp.tractors = NULL;
-    expect(&g.sp, "tractors: NULL");
+    expect(&g.sp, "tractors: no tractors given");
     RESET();
     g.t[1].B = 0.0;
     expect(&g.sp, "tractor of test 1: B");
