@@ -94,8 +94,10 @@ DRAWBAR_API const char *drawbar_version(void);
 
 /*
  * What went wrong with an input, filled by every call that can fail on user
- * input (readers, checks, solves, studies, calibration, field calls) when
- * the caller passes one (a NULL report is always allowed).  The caller owns
+ * input (readers, checks, studies, calibration) when the caller passes one
+ * (a NULL report is always allowed); the calls that take a drawbar_solver
+ * (solves, curves, field calls, advice) keep theirs in the solver, see
+ * drawbar_solver_error.  The caller owns
  * it; initialise it with drawbar_error_init() (or DRAWBAR_ERROR_INIT).  On
  * success a call leaves the report as it was; on failure it overwrites it.
  *
@@ -482,7 +484,9 @@ typedef struct {
  * DRAWBAR_ENOEQUIL (F_DP is above the traction limit: out holds the point at
  * the traction limit instead, out->F_DP being the limit), or
  * DRAWBAR_ENOCONV (no verified solution: *out is unspecified and must not
- * be used).
+ * be used).  On failure drawbar_solver_error(solver) names the value at
+ * fault (key "F_DP" for a pull beyond |F_DP| < 10 W or above the traction
+ * limit, else the tractor's or soil's field), its limit and why.
  */
 DRAWBAR_API int drawbar_solve(drawbar_solver *solver, const drawbar_tractor *t,
                   const drawbar_soil *soil_front, const drawbar_soil *soil_rear,
