@@ -459,6 +459,10 @@ int drawbar_field_solve(drawbar_solver *solver, const drawbar_tractor *t,
         return DRAWBAR_EINVAL;
     dbi_solver_begin(solver);
     int rc = field_solve_run(solver, t, soil_front, soil_rear, e, g, gear, spec, out);
+    if (rc == DRAWBAR_ERANGE && out && solver->err.status != rc)
+        dbi_error_set(&solver->err, rc, NULL, 0, "gear", g->name[gear],
+                      "no operating point in gear %s: %s", g->name[gear],
+                      drawbar_field_limit_str((int)out->limit));
     return dbi_solver_end(solver, rc, "drawbar_field_solve");
 }
 
