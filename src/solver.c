@@ -31,22 +31,23 @@ int drawbar_options_check(const drawbar_options *o, drawbar_error *err)
                              "no solver options given (NULL pointer)");
     if (o->quad_nodes < 2 || o->quad_nodes > DRAWBAR_QUAD_MAX)
         return dbi_error_num(err, DRAWBAR_EINVAL, "quad_nodes", o->quad_nodes,
-                             "%d: must be between 2 and 256 (Gauss-Legendre "
+                             "%d is not between 2 and 256 (Gauss-Legendre "
                              "nodes per piece of the contact arc)", o->quad_nodes);
     if (o->quad_power < 1 || o->quad_power > 8)
         return dbi_error_num(err, DRAWBAR_EINVAL, "quad_power", o->quad_power,
-                             "%d: must be between 1 and 8 (the end-point "
+                             "%d is not between 1 and 8 (the end-point "
                              "substitution exponent)", o->quad_power);
     if (!(o->tol >= 1e-15 && o->tol <= 1e-3))
         return dbi_error_num(err, DRAWBAR_EINVAL, "tol", o->tol,
-                             "%g: must be between 1e-15 and 1e-3 (the scaled "
+                             "%g is not between 1e-15 and 1e-3 (the scaled "
                              "residual tolerance)", o->tol);
     if (o->max_iter < 1 || o->max_iter > 10000)
         return dbi_error_num(err, DRAWBAR_EINVAL, "max_iter", o->max_iter,
-                             "%d: must be between 1 and 10000", o->max_iter);
+                             "%d is not between 1 and 10000 (Newton iterations "
+                             "per attempt)", o->max_iter);
     if ((int)o->method != DRAWBAR_METHOD_NEWTON && (int)o->method != DRAWBAR_METHOD_HYBRJ)
         return dbi_error_num(err, DRAWBAR_EINVAL, "method", (int)o->method,
-                             "%d: must be DRAWBAR_METHOD_NEWTON or "
+                             "%d is neither DRAWBAR_METHOD_NEWTON nor "
                              "DRAWBAR_METHOD_HYBRJ", (int)o->method);
     return DRAWBAR_OK;
 }
