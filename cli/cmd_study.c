@@ -592,9 +592,10 @@ int cli_study_run(int argc, char **argv, FILE *out)
             return cli_usage_error(&a, "--pull: must be positive (eta_S is "
                                    "undefined at zero pull)");
     }
-    int rc = drawbar_study_check(&spec, err, sizeof err);
+    drawbar_error cerr_;
+    int rc = drawbar_study_check(&spec, &cerr_);
     if (rc != DRAWBAR_OK)
-        return cli_usage_error(&a, "%s", err);
+        return cli_usage_error(&a, "%s", cerr_.message);
 
     /* The output directory. */
     outdir od;
@@ -626,11 +627,11 @@ int cli_study_run(int argc, char **argv, FILE *out)
         spec.progress = progress_bar;
         spec.progress_user = &ps;
     }
-    drawbar_study_result res;
+    drawbar_study_result res = {0};
     memset(&res, 0, sizeof res);
-    rc = drawbar_study_run(&spec, &res);
+    rc = drawbar_study_run(&spec, &res, &cerr_);
     if (rc != DRAWBAR_OK)
-        return cli_status_exit(rc, "study");
+        return cli_status_exit_e(rc, "study", &cerr_);
     int np = spec.nparams;
     double t_sweep = now_seconds();
 

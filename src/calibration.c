@@ -32,6 +32,7 @@
 #include <cminpack.h>
 #include <omp.h>
 
+#include "internal.h"
 #include "drawbar.h"
 #include "params.h"
 
@@ -610,7 +611,7 @@ static double profile_walk(const drawbar_calib_spec *spec, const double *scale,
         drawbar_soil soil;
         double excess;
         x_to_soil(&spec->soil, xs, &soil, &excess);
-        if (drawbar_soil_check(&soil, NULL, 0) != DRAWBAR_OK) {
+        if (drawbar_soil_check(&soil, NULL) != DRAWBAR_OK) {
             *at_bound = 1;
             return d_in;
         }
@@ -693,120 +694,146 @@ static void profiles(const drawbar_calib_spec *spec, const fitctx *c,
 
 /* ---- checking a spec ------------------------------------------------------ */
 
-static int fail(char *msg, size_t len, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
+#define EV(key, value, ...) dbi_error_num(err, DRAWBAR_EINVAL, key, value, __VA_ARGS__)
+#define ES(key, ...) dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, key, NULL, __VA_ARGS__)
 
-static int fail(char *msg, size_t len, const char *fmt, ...)
+/* The observations of check_common: test indices, inputs, measured values;
+ * *nres gets the number of measured values in the channels in use. */
+static int check_obs(const drawbar_calib_spec *spec, size_t *nres,
+                     drawbar_error *err)
 {
-    if (msg && len) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(msg, len, fmt, ap);
-        va_end(ap);
-    }
-    return DRAWBAR_EINVAL;
-}
-
-static int check_common(const drawbar_calib_spec *spec, unsigned fit,
-                        char *msg, size_t len)
-{
-    char sub[512];
-    if (!spec)
-        return fail(msg, len, "spec: NULL");
-    if (spec->kind != DRAWBAR_CALIB_TRACTOR && spec->kind != DRAWBAR_CALIB_WHEEL)
-        return fail(msg, len, "kind: %d is neither tractor (0) nor wheel (1)",
-                    spec->kind);
-    if (spec->ntests < 1)
-        return fail(msg, len, "ntests: %d, need at least one test",
-                    spec->ntests);
-    if (spec->nobs == 0 || !spec->obs)
-        return fail(msg, len, "observations: none");
-    if (drawbar_soil_check(&spec->soil, sub, sizeof sub) != DRAWBAR_OK)
-        return fail(msg, len, "start soil: %s", sub);
-    if (drawbar_options_check(&spec->options, sub, sizeof sub) != DRAWBAR_OK)
-        return fail(msg, len, "options: %s", sub);
-    unsigned kindmask = spec->kind == DRAWBAR_CALIB_TRACTOR
-                      ? DRAWBAR_CH_TRACTOR_MASK : DRAWBAR_CH_WHEEL_MASK;
-    if (spec->channels == 0 || (spec->channels & ~kindmask))
-        return fail(msg, len, "channels: mask 0x%x: use eta_T, s_f, s_r, K_T, "
-                    "M_f, M_r for tractor tests, H, M, z for wheel tests",
-                    spec->channels);
-    if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
-        if (!spec->tractors)
-            return fail(msg, len, "tractors: NULL");
-        for (int t = 0; t < spec->ntests; t++)
-            if (drawbar_tractor_check(&spec->tractors[t], sub, sizeof sub)
-                != DRAWBAR_OK) {
-                if (msg && len)
-                    snprintf(msg, len, "tractor of test %d: %s", t, sub);
-                return DRAWBAR_EINVAL;
-            }
-        if (spec->eta_tr > 0 && !(spec->eta_tr < 1.0))
-            return fail(msg, len, "eta_tr: %g must be below 1",
-                        spec->eta_tr);
-    } else {
-        if (!(spec->r > 0 && isfinite(spec->r)))
-            return fail(msg, len, "r: %g m, the wheel radius must be positive",
-                        spec->r);
-        if (!(spec->b > 0 && isfinite(spec->b)))
-            return fail(msg, len, "b: %g m, the wheel width must be positive",
-                        spec->b);
-        if (fit >> DRAWBAR_CALIB_ETA_TR & 1u)
-            return fail(msg, len, "fit: eta_tr is a tractor parameter and "
-                        "cannot be fitted to single-wheel data");
-    }
-    if (fit & ~((1u << NP) - 1u))
-        return fail(msg, len, "fit: mask 0x%x has unknown bits", fit);
-    size_t nres = 0;
     size_t chcount[NCH] = {0};
+    char key[64];
+    *nres = 0;
     for (size_t i = 0; i < spec->nobs; i++) {
         const drawbar_calib_obs *o = &spec->obs[i];
-        if (o->test < 0 || o->test >= spec->ntests) {
-            if (msg && len)
-                snprintf(msg, len, "observation %zu: test %d is not 0..%d", i,
-                         o->test, spec->ntests - 1);
-            return DRAWBAR_EINVAL;
-        }
+        snprintf(key, sizeof key, "observation %zu", i);
+        if (o->test < 0 || o->test >= spec->ntests)
+            return EV(key, o->test, "test %d is not 0..%d", o->test,
+                      spec->ntests - 1);
         if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
-            if (!(o->F_DP > 0 && isfinite(o->F_DP))) {
-                if (msg && len)
-                    snprintf(msg, len, "observation %zu: F_DP = %g N, a "
-                             "drawbar test point needs a positive pull", i,
-                             o->F_DP);
-                return DRAWBAR_EINVAL;
-            }
+            if (!(o->F_DP > 0 && isfinite(o->F_DP)))
+                return EV(key, o->F_DP, "F_DP = %g N, a drawbar test point "
+                          "needs a positive pull", o->F_DP);
         } else if (!(o->V > 0 && isfinite(o->V)) || !(o->s > -1.0 && o->s <= 1.0)) {
-            if (msg && len)
-                snprintf(msg, len, "observation %zu: W = %g N, s = %g: need a "
-                         "positive load and -1 < s <= 1", i, o->V, o->s);
-            return DRAWBAR_EINVAL;
+            return EV(key, !(o->V > 0 && isfinite(o->V)) ? o->V : o->s,
+                      "W = %g N, s = %g: need a positive load and -1 < s <= 1",
+                      o->V, o->s);
         }
         for (int ch = 0; ch < NCH; ch++) {
             if (!(spec->channels >> ch & 1u))
                 continue;
-            if (isinf(o->y[ch])) {
-                if (msg && len)
-                    snprintf(msg, len, "observation %zu: %s is infinite", i,
-                             channel_names[ch]);
-                return DRAWBAR_EINVAL;
-            }
+            if (isinf(o->y[ch]))
+                return EV(key, o->y[ch], "%s is infinite", channel_names[ch]);
             if (isfinite(o->y[ch])) {
-                nres++;
+                (*nres)++;
                 chcount[ch]++;
             }
         }
     }
     for (int ch = 0; ch < NCH; ch++) {
         if ((spec->channels >> ch & 1u) && chcount[ch] == 0) {
-            if (msg && len)
-                snprintf(msg, len, "channel %s: no observation measured it",
-                         channel_names[ch]);
-            return DRAWBAR_EINVAL;
+            snprintf(key, sizeof key, "channel %s", channel_names[ch]);
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, key,
+                                 channel_names[ch], "no observation measured it");
         }
     }
+    return DRAWBAR_OK;
+}
+
+/* The bounds of fitted parameter k of check_common, with the start x0. */
+static int check_bounds(const drawbar_calib_spec *spec, int k, double x0,
+                        drawbar_error *err)
+{
+    const char *name = param_names[k];
+    double lo = spec->lower[k], hi = spec->upper[k];
+    if (!(isfinite(lo) && isfinite(hi) && lo < hi))
+        return EV(name, isfinite(lo) ? hi : lo, "bounds %g .. %g: need finite "
+                  "lower < upper", lo, hi);
+    /* both bounds must give a valid soil / eta_tr */
+    if (k == DRAWBAR_CALIB_ETA_TR) {
+        if (!(lo > 0 && hi < 1.0))
+            return EV("eta_tr", lo > 0 ? hi : lo, "bounds %g .. %g: need "
+                      "0 < lower < upper < 1 (a transmission efficiency)", lo, hi);
+    } else {
+        size_t nt;
+        const drawbar_param *tab = drawbar_soil_params(&nt);
+        for (size_t q = 0; q < nt; q++) {
+            const drawbar_param *t = &tab[q];
+            if (strcmp(t->name, name) != 0)
+                continue;
+            int bad_lo = lo < t->min || (t->min_open && lo == t->min);
+            int bad_hi = hi > t->max || (t->max_open && hi == t->max);
+            if (bad_lo || bad_hi)
+                return EV(name, bad_lo ? lo : hi, "bounds %g .. %g are outside "
+                          "its physical range %s%g .. %g%s (%s)", lo, hi,
+                          t->min_open ? "(" : "[", t->min, t->max,
+                          t->max_open ? ")" : "]", t->description);
+        }
+    }
+    if (!(x0 >= lo && x0 <= hi))
+        return EV(name, x0, "start value %g is outside its bounds %g .. %g",
+                  x0, lo, hi);
+    return DRAWBAR_OK;
+}
+
+/* What a spec needs for a fit (fit != 0) or a validation (fit == 0). */
+static int check_spec(const drawbar_calib_spec *spec, unsigned fit,
+                      drawbar_error *err)
+{
+    int rc;
+    if ((int)spec->kind != DRAWBAR_CALIB_TRACTOR && (int)spec->kind != DRAWBAR_CALIB_WHEEL)
+        return EV("kind", (int)spec->kind, "%d is neither tractor (0) nor wheel (1)",
+                  (int)spec->kind);
+    if (spec->ntests < 1)
+        return EV("ntests", spec->ntests, "%d, need at least one test", spec->ntests);
+    if (spec->nobs == 0 || !spec->obs)
+        return ES("observations", "none");
+    if ((rc = drawbar_soil_check(&spec->soil, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "start soil: ");
+    if ((rc = drawbar_options_check(&spec->options, err)) != DRAWBAR_OK)
+        return dbi_error_prefix(err, rc, "options: ");
+    unsigned kindmask = spec->kind == DRAWBAR_CALIB_TRACTOR
+                      ? DRAWBAR_CH_TRACTOR_MASK : DRAWBAR_CH_WHEEL_MASK;
+    if (spec->channels == 0 || (spec->channels & ~kindmask))
+        return EV("channels", spec->channels, "mask 0x%x: use eta_T, s_f, s_r, "
+                  "K_T, M_f, M_r for tractor tests, H, M, z for wheel tests",
+                  spec->channels);
+    if (spec->kind == DRAWBAR_CALIB_TRACTOR) {
+        if (!spec->tractors)
+            return ES("tractors", "no tractors given (NULL pointer)");
+        for (int t = 0; t < spec->ntests; t++)
+            if ((rc = drawbar_tractor_check(&spec->tractors[t], err)) != DRAWBAR_OK)
+                return dbi_error_prefix(err, rc, "tractor of test %d: ", t);
+        if (spec->eta_tr > 0 && !(spec->eta_tr < 1.0))
+            return EV("eta_tr", spec->eta_tr, "%g must be below 1", spec->eta_tr);
+    } else {
+        if (!(spec->r > 0 && isfinite(spec->r)))
+            return EV("r", spec->r, "%g m, the wheel radius must be positive",
+                      spec->r);
+        if (!(spec->b > 0 && isfinite(spec->b)))
+            return EV("b", spec->b, "%g m, the wheel width must be positive",
+                      spec->b);
+        if (fit >> DRAWBAR_CALIB_ETA_TR & 1u)
+            return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "fit", "eta_tr",
+                                 "eta_tr is a tractor parameter and cannot be "
+                                 "fitted to single-wheel data");
+    }
+    if (fit & ~((1u << NP) - 1u))
+        return EV("fit", fit, "mask 0x%x has unknown bits", fit);
+    return DRAWBAR_OK;
+}
+
+static int check_common(const drawbar_calib_spec *spec, unsigned fit,
+                        drawbar_error *err)
+{
+    int rc;
+    size_t nres = 0;
+    if (!spec)
+        return ES("spec", "no calibration spec given (NULL pointer)");
+    if ((rc = check_spec(spec, fit, err)) != DRAWBAR_OK
+        || (rc = check_obs(spec, &nres, err)) != DRAWBAR_OK)
+        return rc;
     int p = 0;
     double x0[NP];
     double eta0 = spec->eta_tr > 0 ? spec->eta_tr
@@ -817,75 +844,33 @@ static int check_common(const drawbar_calib_spec *spec, unsigned fit,
         if (!(fit >> k & 1u))
             continue;
         p++;
-        double lo = spec->lower[k], hi = spec->upper[k];
-        if (!(isfinite(lo) && isfinite(hi) && lo < hi)) {
-            if (msg && len)
-                snprintf(msg, len, "%s: bounds %g .. %g: need finite lower < "
-                         "upper", param_names[k], lo, hi);
-            return DRAWBAR_EINVAL;
-        }
-        /* both bounds must give a valid soil / eta_tr */
-        int bad = 0;
-        if (k == DRAWBAR_CALIB_ETA_TR) {
-            bad = !(lo > 0 && hi < 1.0);
-        } else {
-            size_t nt;
-            const drawbar_param *tab = drawbar_soil_params(&nt);
-            for (size_t q = 0; q < nt; q++) {
-                if (strcmp(tab[q].name, param_names[k]) != 0)
-                    continue;
-                bad = lo < tab[q].min || (tab[q].min_open && lo == tab[q].min)
-                   || hi > tab[q].max || (tab[q].max_open && hi == tab[q].max);
-                if (bad) {
-                    if (msg && len)
-                        snprintf(msg, len, "%s: bounds %g .. %g are outside "
-                                 "its physical range %s%g .. %g%s",
-                                 param_names[k], lo, hi,
-                                 tab[q].min_open ? "(" : "[", tab[q].min,
-                                 tab[q].max, tab[q].max_open ? ")" : "]");
-                    return DRAWBAR_EINVAL;
-                }
-            }
-        }
-        if (bad) {
-            if (msg && len)
-                snprintf(msg, len, "eta_tr: bounds %g .. %g: need 0 < lower < "
-                         "upper < 1", lo, hi);
-            return DRAWBAR_EINVAL;
-        }
-        if (!(x0[k] >= lo && x0[k] <= hi)) {
-            if (msg && len)
-                snprintf(msg, len, "%s: start value %g is outside its bounds "
-                         "%g .. %g", param_names[k], x0[k], lo, hi);
-            return DRAWBAR_EINVAL;
-        }
+        if ((rc = check_bounds(spec, k, x0[k], err)) != DRAWBAR_OK)
+            return rc;
     }
-    if (fit && nres <= (size_t)p) {
-        if (msg && len)
-            snprintf(msg, len, "%zu measured values cannot determine %d "
-                     "parameters: need more observations than fitted "
-                     "parameters", nres, p);
-        return DRAWBAR_EINVAL;
-    }
+    if (fit && nres <= (size_t)p)
+        return EV("observations", (double)nres, "%zu measured values cannot "
+                  "determine %d parameters: need more observations than "
+                  "fitted parameters", nres, p);
     if (spec->starts < 1 || spec->starts > 256)
-        return fail(msg, len, "starts: %d, allowed 1 .. 256", spec->starts);
+        return EV("starts", spec->starts, "%d, allowed 1 .. 256", spec->starts);
     if (spec->max_fev < 1)
-        return fail(msg, len, "max_fev: %d, must be positive", spec->max_fev);
+        return EV("max_fev", spec->max_fev, "%d, must be positive", spec->max_fev);
     if (spec->threads < 0)
-        return fail(msg, len, "threads: %d, must be >= 0", spec->threads);
+        return EV("threads", spec->threads, "%d, must be >= 0", spec->threads);
     return DRAWBAR_OK;
 }
 
-int drawbar_calib_check(const drawbar_calib_spec *spec, char *msg,
-                        size_t msglen)
+#undef EV
+#undef ES
+
+int drawbar_calib_check(const drawbar_calib_spec *spec, drawbar_error *err)
 {
-    if (msg && msglen)
-        msg[0] = '\0';
     if (!spec)
-        return fail(msg, msglen, "spec: NULL");
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "spec", NULL,
+                             "no calibration spec given (NULL pointer)");
     if (spec->fit == 0)
-        return fail(msg, msglen, "fit: no parameter to fit");
-    return check_common(spec, spec->fit, msg, msglen);
+        return dbi_error_num(err, DRAWBAR_EINVAL, "fit", 0, "no parameter to fit");
+    return check_common(spec, spec->fit, err);
 }
 
 /* ---- results ------------------------------------------------------------- */
@@ -1020,7 +1005,7 @@ static int x_valid(const drawbar_calib_spec *spec, const double *x)
     drawbar_soil s;
     double excess;
     x_to_soil(&spec->soil, x, &s, &excess);
-    if (drawbar_soil_check(&s, NULL, 0) != DRAWBAR_OK)
+    if (drawbar_soil_check(&s, NULL) != DRAWBAR_OK)
         return 0;
     if (spec->kind == DRAWBAR_CALIB_TRACTOR
         && !(x[DRAWBAR_CALIB_ETA_TR] > 0 && x[DRAWBAR_CALIB_ETA_TR] < 1.0))
@@ -1189,13 +1174,14 @@ static double equivalent_optima(const fitctx *c, const start_result *sr,
 }
 
 int drawbar_calib_fit(const drawbar_calib_spec *spec,
-                      drawbar_calib_result *res, char *msg, size_t msglen)
+                      drawbar_calib_result *res, drawbar_error *err)
 {
     double t0 = omp_get_wtime();
-    if (msg && msglen)
-        msg[0] = '\0';
-    drawbar_calib_result_free(res);
-    int rc = drawbar_calib_check(spec, msg, msglen);
+    if (!res)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
+                             "no result given (NULL pointer)");
+    drawbar_calib_result_free(res); /* the ownership rule of drawbar.h */
+    int rc = drawbar_calib_check(spec, err);
     if (rc != DRAWBAR_OK)
         return rc;
     rc = result_alloc(res, spec);
@@ -1229,8 +1215,8 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
     if (best < 0) {
         free(sr);
         drawbar_calib_result_free(res);
-        if (msg && msglen)
-            snprintf(msg, msglen, "the model could not be evaluated from any "
+        dbi_error_set(err, DRAWBAR_ENOCONV, NULL, 0, NULL, NULL,
+                      "the model could not be evaluated from any "
                      "of the %d starts", ns);
         return DRAWBAR_ENOCONV;
     }
@@ -1272,13 +1258,14 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
 }
 
 int drawbar_calib_validate(const drawbar_calib_spec *spec,
-                           drawbar_calib_result *res, char *msg, size_t msglen)
+                           drawbar_calib_result *res, drawbar_error *err)
 {
     double t0 = omp_get_wtime();
-    if (msg && msglen)
-        msg[0] = '\0';
-    drawbar_calib_result_free(res);
-    int rc = check_common(spec, 0u, msg, msglen);
+    if (!res)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
+                             "no result given (NULL pointer)");
+    drawbar_calib_result_free(res); /* the ownership rule of drawbar.h */
+    int rc = check_common(spec, 0u, err);
     if (rc != DRAWBAR_OK)
         return rc;
     rc = result_alloc(res, spec);

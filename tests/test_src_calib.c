@@ -20,6 +20,7 @@
 #include <cmocka.h>
 
 #include "drawbar.h"
+#include "test_errmsg.h"
 
 #define R_WHEEL 0.157
 #define B_WHEEL 0.165
@@ -91,10 +92,10 @@ static void test_validate_wheel(void **state)
     wheel_spec(&sp, &s, obs, NW + 2);
     sp.channels |= 1u << DRAWBAR_CH_Z;
     sp.scale[DRAWBAR_CH_H] = 5.0; /* N: given */
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[256];
-    assert_int_equal(drawbar_calib_validate(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_validate(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     assert_int_equal(r.fit, 0);
     assert_true(isnan(r.eta_tr)); /* wheel data */
     assert_true(isnan(r.std_error[DRAWBAR_CALIB_PHI]));
@@ -145,10 +146,10 @@ static void test_one_parameter_profile(void **state)
     wheel_spec(&sp, &start, obs, NW);
     sp.fit = 1u << DRAWBAR_CALIB_PHI;
     sp.profile = 1;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
     char msg[256];
-    assert_int_equal(drawbar_calib_fit(&sp, &r, msg, sizeof msg), DRAWBAR_OK);
+    assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
     double x = r.x[DRAWBAR_CALIB_PHI], se = r.std_error[DRAWBAR_CALIB_PHI];
     assert_true(r.lm_info >= 1 && r.lm_info <= 4);
     assert_int_equal(r.rank, 1);
@@ -190,9 +191,9 @@ static void test_optimum_on_bound(void **state)
     sp.lower[DRAWBAR_CALIB_C] = 0.0;
     sp.upper[DRAWBAR_CALIB_C] = 2e4;
     sp.profile = 1;
-    drawbar_calib_result r;
+    drawbar_calib_result r = {0};
     memset(&r, 0, sizeof r);
-    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL, 0), DRAWBAR_OK);
+    assert_int_equal(drawbar_calib_fit(&sp, &r, NULL), DRAWBAR_OK);
     double range = sp.upper[DRAWBAR_CALIB_C] - sp.lower[DRAWBAR_CALIB_C];
     assert_true(r.x[DRAWBAR_CALIB_C] - sp.lower[DRAWBAR_CALIB_C] < 1e-6 * range);
     assert_true(r.at_bound >> DRAWBAR_CALIB_C & 1u);
