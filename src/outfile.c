@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -47,15 +48,31 @@ int dbi_out_keep_owner_mode(int fd, const struct stat *old)
     return 0;
 }
 
-int dbi_out_stream_finish(FILE *f, int do_sync)
+/* Why did an earlier write to our own temporary file fail?  stdio keeps
+ * only the error flag, so ask the file system again: one more byte at the
+ * end (the file is discarded anyway), then the free space.  -1: unknown. */
+static int probe_write_error(int fd)
+{
+    struct stat st;
+    struct statvfs vfs;
+    if (fstat(fd, &st) != 0)
+        return -1;
+    if (pwrite(fd, "", 1, st.st_size) < 0)
+        return errno;
+    if (fstatvfs(fd, &vfs) == 0 && vfs.f_bavail == 0)
+        return ENOSPC;
+    return -1;
+}
+
+int dbi_out_stream_finish(FILE *f, int temp)
 {
     int e = 0;
     errno = 0;
     if (fflush(f) != 0)
         e = errno ? errno : -1;
-    if (!e && ferror(f))
-        e = -1; /* an earlier write failed; errno is gone */
-    if (!e && do_sync && fsync(fileno(f)) != 0 && errno != EINVAL
+    if (!e && ferror(f)) /* an earlier write failed; errno is gone */
+        e = temp ? probe_write_error(fileno(f)) : -1;
+    if (!e && temp && fsync(fileno(f)) != 0 && errno != EINVAL
         && errno != EROFS)
         e = errno;
     errno = 0;

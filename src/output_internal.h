@@ -22,10 +22,12 @@ int dbi_out_fail(drawbar_error *err, int status, const char *what,
  * of old.  Returns 0 or an errno value (EPERM on the owner is ignored). */
 int dbi_out_keep_owner_mode(int fd, const struct stat *old);
 
-/* Finish a stream: ferror, fflush, fsync when do_sync (EINVAL / EROFS
- * ignored), fclose (always).  Returns 0 or an errno value (EIO when the
- * stream had an error without errno). */
-int dbi_out_stream_finish(FILE *f, int do_sync);
+/* Finish a stream: fflush, ferror, fsync when temp (EINVAL / EROFS
+ * ignored), fclose (always).  temp: the file is a temporary or staged
+ * file that is discarded on failure (it is synced, and an earlier write
+ * error is probed for its cause).  Returns 0 or an errno value (-1 when
+ * the stream had an error whose cause is unknown: "write error"). */
+int dbi_out_stream_finish(FILE *f, int temp);
 
 /* fsync the directory fd (best effort: errors are ignored). */
 void dbi_out_sync_dir(int dirfd);

@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -344,6 +345,102 @@ static void test_readonly_refused(void **state)
     assert_int_equal(rc, 0);
     assert_string_equal(slurp(dir, "ro.csv"), "precious\n");
     assert_int_equal(hidden_leftovers(dir), 0);
+    rm_rf(dir);
+}
+
+/* A write error on a regular file (the file-size limit stands in for a
+ * full disk: the same failed write): error, old file kept, no temporary
+ * file; the same inside an output set, whose folder stays as it was. */
+static int write_too_much(const char *dir)
+{
+    struct rlimit rl = {4096, 4096};
+    signal(SIGXFSZ, SIG_IGN);
+    if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
+        return 10;
+    char path[128];
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_outfile o;
+    snprintf(path, sizeof path, "%s/big.csv", dir);
+    if (drawbar_outfile_open(&o, path, DRAWBAR_OUTFILE_STREAM, &err))
+        return 11;
+    for (int i = 0; i < 5000; i++)
+        fputs("0123456789012345678901234567890123456789\n", o.f);
+    if (drawbar_outfile_commit(&o, &err) != DRAWBAR_EIO
+        || !strstr(err.message, "big.csv")
+        || !strstr(err.message, strerror(EFBIG)))
+        return 12;
+    drawbar_outset *s;
+    FILE *f;
+    if (drawbar_outset_begin(&s, dir, 0, &err)
+        || drawbar_outset_fopen(s, "big.csv", &f, &err))
+        return 13;
+    for (int i = 0; i < 5000; i++)
+        fputs("0123456789012345678901234567890123456789\n", f);
+    if (drawbar_outset_commit(s, &err) != DRAWBAR_EIO
+        || !strstr(err.message, "big.csv"))
+        return 14;
+    return 0;
+}
+
+static void test_write_error_leaves_nothing(void **state)
+{
+    (void)state;
+    char dir[64];
+    static char before[65536], after[65536];
+    make_tmpdir(dir, sizeof dir);
+    static const char *const run[] = {"big.csv"};
+    write_set(dir, "old", run, 1);
+    snapshot(dir, before, sizeof before);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0)
+        _exit(write_too_much(dir));
+    int st;
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    assert_true(WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 0);
+    snapshot(dir, after, sizeof after);
+    assert_string_equal(before, after);
+    assert_int_equal(hidden_leftovers(dir), 0);
+    rm_rf(dir);
+}
+
+/* As root, a replaced file keeps its owner and group. */
+static void test_owner_kept(void **state)
+{
+    (void)state;
+    if (geteuid() != 0)
+        skip();
+    char dir[64], path[128];
+    make_tmpdir(dir, sizeof dir);
+    put(dir, "theirs.csv", "old\n");
+    snprintf(path, sizeof path, "%s/theirs.csv", dir);
+    assert_int_equal(chown(path, NOBODY, NOBODY), 0);
+    assert_int_equal(chmod(path, 0640), 0);
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_outfile o;
+    assert_int_equal(drawbar_outfile_open(&o, path, DRAWBAR_OUTFILE_STREAM, &err),
+                     DRAWBAR_OK);
+    fputs("new\n", o.f);
+    assert_int_equal(drawbar_outfile_commit(&o, &err), DRAWBAR_OK);
+    struct stat st;
+    assert_int_equal(stat(path, &st), 0);
+    assert_int_equal(st.st_uid, NOBODY);
+    assert_int_equal(st.st_gid, NOBODY);
+    assert_int_equal(st.st_mode & 07777, 0640);
+    /* and through an output set */
+    drawbar_outset *s;
+    FILE *f;
+    assert_int_equal(drawbar_outset_begin(&s, dir, 0, &err), DRAWBAR_OK);
+    assert_int_equal(drawbar_outset_fopen(s, "theirs.csv", &f, &err),
+                     DRAWBAR_OK);
+    fputs("newer\n", f);
+    assert_int_equal(drawbar_outset_commit(s, &err), DRAWBAR_OK);
+    assert_int_equal(stat(path, &st), 0);
+    assert_int_equal(st.st_uid, NOBODY);
+    assert_int_equal(st.st_gid, NOBODY);
+    assert_int_equal(st.st_mode & 07777, 0640);
+    assert_string_equal(slurp(dir, "theirs.csv"), "newer\n");
     rm_rf(dir);
 }
 
@@ -679,7 +776,7 @@ static void test_sigint_at_many_points(void **state)
         assert_true(pid >= 0);
         if (pid == 0)
             child_runs(dir, 1, -1);
-        struct timespec ts = {0, (long)(k % 8) * 1500000L + (k / 8) * 333333L};
+        struct timespec ts = {0, (long)k * 9000000L + (k % 3) * 777000L};
         nanosleep(&ts, NULL);
         assert_int_equal(kill(pid, k % 2 ? SIGTERM : SIGINT), 0);
         int st;
@@ -786,6 +883,8 @@ int main(void)
         cmocka_unit_test(test_outfile_symlink_followed),
         cmocka_unit_test(test_outfile_dev_full),
         cmocka_unit_test(test_readonly_refused),
+        cmocka_unit_test(test_write_error_leaves_nothing),
+        cmocka_unit_test(test_owner_kept),
         cmocka_unit_test(test_set_commit_replaces),
         cmocka_unit_test(test_set_notes_and_names),
         cmocka_unit_test(test_set_abort_leaves_old),
