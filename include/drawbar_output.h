@@ -23,7 +23,9 @@
  *    open(O_WRONLY) would: the rule is "what the user could write anyway".
  *  - A replaced file keeps its permission bits (including setgid / sticky)
  *    and, when the process may (root, or a group the user belongs to), its
- *    owner and group; EPERM on the ownership is ignored (as cp does).  A new
+ *    owner and group; EPERM on the ownership is ignored (as cp -p does,
+ *    which also drops a set-user-id / set-group-id bit whose owner / group
+ *    could not be kept).  A new
  *    file gets 0666 & ~umask, as fopen() would give it (the mode is given
  *    to open(2) and the kernel applies the umask and any default ACL; the
  *    library never calls umask(2)).
@@ -153,8 +155,8 @@ DRAWBAR_API void drawbar_outfile_abort(drawbar_outfile *o);
  *   drawbar_version = 0.1.0
  *   created = 2026-12-17T06:30:00Z
  *   <the caller's notes, drawbar_outset_note(), in the order given>
- *   file = SIZE fnv1a64:XXXXXXXXXXXXXXXX NAME     (one per file, sorted
- *                                                by the order handed out)
+ *   file = SIZE fnv1a64:XXXXXXXXXXXXXXXX NAME     (one per file, in the
+ *                                                order handed out)
  * SIZE is in bytes, the checksum is the 64-bit FNV-1a of the file's bytes
  * (a check against truncation and mixing, not a cryptographic hash).
  *
@@ -204,7 +206,7 @@ enum drawbar_outset_flags {
 DRAWBAR_API int drawbar_outset_begin(drawbar_outset **set, const char *dir,
                                      int flags, drawbar_error *err);
 
-/* The folder of the set as given to drawbar_outset_begin(). */
+/* The folder of the set as given to drawbar_outset_begin() ("" for NULL). */
 DRAWBAR_API const char *drawbar_outset_dir(const drawbar_outset *set);
 
 /*
@@ -304,9 +306,9 @@ enum drawbar_outset_signal_result {
 };
 
 /*
- * The abort for a signal handler: async-signal-safe (only unlinkat, close
- * and an atomic compare-and-swap on data prepared by the other calls; no
- * malloc, no stdio, no locks).  It removes every handed-out file and the
+ * The abort for a signal handler: async-signal-safe (only unlinkat,
+ * ftruncate, close and a lock-free atomic compare-and-swap on data the
+ * other calls prepared; no malloc, no stdio, no locks).  It removes every handed-out file and the
  * staging directory, and releases the lock by closing its descriptor.
  * Files a writer made in staging under other names (a PLplot temporary)
  * keep the staging directory alive; the next drawbar_outset_begin()

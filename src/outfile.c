@@ -43,7 +43,15 @@ int dbi_out_keep_owner_mode(int fd, const struct stat *old)
         if (now.st_gid != old->st_gid)
             (void)fchown(fd, (uid_t)-1, old->st_gid);
     }
-    if (fchmod(fd, old->st_mode & 07777) != 0)
+    /* as cp -p: no set-id bit for an owner the file did not keep */
+    mode_t mode = old->st_mode & 07777;
+    if (fstat(fd, &now) != 0)
+        return errno;
+    if (now.st_uid != old->st_uid)
+        mode &= ~(mode_t)S_ISUID;
+    if (now.st_gid != old->st_gid)
+        mode &= ~(mode_t)S_ISGID;
+    if (fchmod(fd, mode) != 0)
         return errno;
     return 0;
 }

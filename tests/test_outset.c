@@ -298,6 +298,56 @@ static void test_outfile_dev_full(void **state)
     closedir(d);
 }
 
+/* A FIFO is written directly (a rename would replace it), "-" is stdout. */
+static void test_outfile_fifo_and_stdout(void **state)
+{
+    (void)state;
+    char dir[64], fifo[128], out[128];
+    make_tmpdir(dir, sizeof dir);
+    snprintf(fifo, sizeof fifo, "%s/pipe", dir);
+    snprintf(out, sizeof out, "%s/stdout.txt", dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) { /* the reader */
+        char buf[64] = "";
+        FILE *f = fopen(fifo, "r");
+        size_t k = f ? fread(buf, 1, sizeof buf - 1, f) : 0;
+        buf[k] = '\0';
+        _exit(strcmp(buf, "through the pipe\n") == 0 ? 0 : 1);
+    }
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_outfile o;
+    assert_int_equal(drawbar_outfile_open(&o, fifo, DRAWBAR_OUTFILE_STREAM, &err),
+                     DRAWBAR_OK);
+    assert_true(o.direct);
+    fputs("through the pipe\n", o.f);
+    assert_int_equal(drawbar_outfile_commit(&o, &err), DRAWBAR_OK);
+    int st;
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+    struct stat sb;
+    assert_int_equal(lstat(fifo, &sb), 0);
+    assert_true(S_ISFIFO(sb.st_mode));
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) { /* stdout redirected to a file */
+        int fd = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fd < 0 || dup2(fd, 1) < 0)
+            _exit(2);
+        if (drawbar_outfile_open(&o, "-", DRAWBAR_OUTFILE_STREAM, NULL)
+            || o.f != stdout)
+            _exit(3);
+        fputs("to stdout\n", o.f);
+        _exit(drawbar_outfile_commit(&o, NULL) == DRAWBAR_OK ? 0 : 4);
+    }
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+    assert_string_equal(slurp(dir, "stdout.txt"), "to stdout\n");
+    assert_int_equal(hidden_leftovers(dir), 0);
+    rm_rf(dir);
+}
+
 /* As nobody: replacing the 0444 file owned by root in a world-writable
  * folder must be refused, the file unchanged, nothing left behind. */
 static int try_replace_readonly(const char *dir)
@@ -882,6 +932,7 @@ int main(void)
         cmocka_unit_test(test_outfile_new_and_replace),
         cmocka_unit_test(test_outfile_symlink_followed),
         cmocka_unit_test(test_outfile_dev_full),
+        cmocka_unit_test(test_outfile_fifo_and_stdout),
         cmocka_unit_test(test_readonly_refused),
         cmocka_unit_test(test_write_error_leaves_nothing),
         cmocka_unit_test(test_owner_kept),
