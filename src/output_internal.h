@@ -68,11 +68,12 @@ int dbi_outset_remove_tree(int dirfd, const char *name);
  * messages.  Returns DRAWBAR_OK or DRAWBAR_EIO. */
 int dbi_outset_recover(int dirfd, const char *dir, drawbar_error *err);
 
-/* Steps 3-5 of the commit of staging directory stage (name in dirfd,
- * descriptor stagefd, holding manifest.txt and optionally the list of
- * stale files ".drawbar-remove").  Returns 0 or an errno value; *what is
- * set to the name that failed. */
-int dbi_outset_roll_forward(int dirfd, int stagefd, const char **what);
+/* Steps 3-5 of the commit of the staging directory stagefd (holding
+ * manifest.txt and optionally the list of stale files ".drawbar-remove")
+ * into dirfd.  Returns 0 or an errno value; the name that failed is copied
+ * into what (size whatlen). */
+int dbi_outset_roll_forward(int dirfd, int stagefd, char *what,
+                            size_t whatlen);
 
 #define DBI_OUTSET_STAGED_NEW ".manifest.new"
 #define DBI_OUTSET_REMOVE_LIST ".drawbar-remove"

@@ -272,7 +272,7 @@ static int add_name(drawbar_outset *s, const char *name, int by_path,
 int drawbar_outset_path(drawbar_outset *set, const char *name, char *path,
                         size_t pathlen, drawbar_error *err)
 {
-    int slot;
+    int slot = 0;
     if (path == NULL || pathlen == 0)
         return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
                              "internal error: no room for the path");
@@ -294,7 +294,7 @@ int drawbar_outset_path(drawbar_outset *set, const char *name, char *path,
 int drawbar_outset_fopen(drawbar_outset *set, const char *name, FILE **f,
                          drawbar_error *err)
 {
-    int slot;
+    int slot = 0;
     if (f == NULL)
         return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
                              "internal error: no stream pointer");
@@ -567,7 +567,7 @@ static int prepare(drawbar_outset *s, commit_plan *p, drawbar_error *err)
 }
 
 /* Steps 2-5 with the usual termination signals held back. */
-static int publish(drawbar_outset *s, const char **what)
+static int publish(drawbar_outset *s, char *what, size_t whatlen)
 {
     sigset_t block, old;
     sigemptyset(&block);
@@ -577,13 +577,13 @@ static int publish(drawbar_outset *s, const char **what)
     sigaddset(&block, SIGQUIT);
     pthread_sigmask(SIG_BLOCK, &block, &old);
     int e = 0;
-    *what = DRAWBAR_OUTSET_MANIFEST;
+    dbi_copy_text(what, whatlen, DRAWBAR_OUTSET_MANIFEST);
     if (renameat(s->stagefd, DBI_OUTSET_STAGED_NEW, s->stagefd,
                  DRAWBAR_OUTSET_MANIFEST) != 0)
         e = -errno; /* before the commit point: nothing changed */
     else {
         dbi_out_sync_dir(s->stagefd);
-        e = dbi_outset_roll_forward(s->dirfd, s->stagefd, what);
+        e = dbi_outset_roll_forward(s->dirfd, s->stagefd, what, whatlen);
     }
     pthread_sigmask(SIG_SETMASK, &old, NULL);
     return e;
@@ -623,8 +623,8 @@ int drawbar_outset_commit(drawbar_outset *set, drawbar_error *err)
     }
     if (rc != DRAWBAR_OK)
         return commit_failed(set, rc);
-    const char *what = NULL;
-    int e = publish(set, &what);
+    char what[DRAWBAR_OUTSET_NAME_MAX + 1];
+    int e = publish(set, what, sizeof what);
     if (e < 0) {
         char path[DRAWBAR_OUTPUT_PATH_MAX + 16];
         rc = dbi_out_fail(err, DRAWBAR_EIO, "write",
@@ -636,7 +636,7 @@ int drawbar_outset_commit(drawbar_outset *set, drawbar_error *err)
         dbi_error_set(err, DRAWBAR_EIO, NULL, 0, NULL, NULL,
                       "the commit into '%s' is incomplete ('%s': %s); the "
                       "next run into '%s' completes it", set->dir,
-                      what ? what : "", strerror(e), set->dir);
+                      what, strerror(e), set->dir);
         if (err)
             dbi_copy_text(err->file, sizeof err->file, set->dir);
         atomic_store(&set->state, ST_DONE);

@@ -215,24 +215,26 @@ static int remove_stale(roll_state *r)
                    || errno == ENOENT ? 0 : errno;
 }
 
-int dbi_outset_roll_forward(int dirfd, int stagefd, const char **what)
+int dbi_outset_roll_forward(int dirfd, int stagefd, char *what,
+                            size_t whatlen)
 {
     roll_state r = {dirfd, stagefd, NULL, ""};
-    *what = DRAWBAR_OUTSET_MANIFEST;
+    dbi_copy_text(what, whatlen, DRAWBAR_OUTSET_MANIFEST);
     if (unlinkat(dirfd, DRAWBAR_OUTSET_MANIFEST, 0) != 0 && errno != ENOENT)
         return errno;
     int e = dbi_outset_read_manifest(stagefd, DRAWBAR_OUTSET_MANIFEST, move_in,
                                      &r);
     if (e) {
-        *what = r.name[0] ? r.name : DRAWBAR_OUTSET_MANIFEST;
+        if (r.name[0])
+            dbi_copy_text(what, whatlen, r.name);
         return e;
     }
-    *what = DBI_OUTSET_REMOVE_LIST;
+    dbi_copy_text(what, whatlen, DBI_OUTSET_REMOVE_LIST);
     e = remove_stale(&r);
     if (e)
         return e;
     dbi_out_sync_dir(dirfd);
-    *what = DRAWBAR_OUTSET_MANIFEST;
+    dbi_copy_text(what, whatlen, DRAWBAR_OUTSET_MANIFEST);
     if (renameat(stagefd, DRAWBAR_OUTSET_MANIFEST, dirfd,
                  DRAWBAR_OUTSET_MANIFEST) != 0)
         return errno;
@@ -262,19 +264,21 @@ static int list_stages(int dirfd, char names[][64], int max, int *n)
     return 0;
 }
 
-/* One leftover staging directory: finish its commit or drop it. */
-static int settle(int dirfd, const char *stage, const char **what)
+/* One leftover staging directory: finish its commit or drop it.  The name
+ * that failed goes to what (size whatlen). */
+static int settle(int dirfd, const char *stage, char *what, size_t whatlen)
 {
+    dbi_copy_text(what, whatlen, stage);
     int sfd = openat(dirfd, stage, O_RDONLY | O_DIRECTORY | O_CLOEXEC | O_NOFOLLOW);
     if (sfd < 0)
         return errno == ENOENT ? 0 : errno;
     struct stat st;
     int e = 0;
     if (fstatat(sfd, DRAWBAR_OUTSET_MANIFEST, &st, AT_SYMLINK_NOFOLLOW) == 0)
-        e = dbi_outset_roll_forward(dirfd, sfd, what);
+        e = dbi_outset_roll_forward(dirfd, sfd, what, whatlen);
     close(sfd);
     if (e == 0) {
-        *what = stage;
+        dbi_copy_text(what, whatlen, stage);
         e = dbi_outset_remove_tree(dirfd, stage);
     }
     return e;
@@ -282,7 +286,7 @@ static int settle(int dirfd, const char *stage, const char **what)
 
 int dbi_outset_recover(int dirfd, const char *dir, drawbar_error *err)
 {
-    char names[16][64];
+    char names[16][64], what[DRAWBAR_OUTSET_NAME_MAX + 1];
     int n;
     for (int round = 0; round < 64; round++) {
         int e = list_stages(dirfd, names, 16, &n);
@@ -291,8 +295,7 @@ int dbi_outset_recover(int dirfd, const char *dir, drawbar_error *err)
         if (n == 0)
             return DRAWBAR_OK;
         for (int i = 0; i < n; i++) {
-            const char *what = names[i];
-            e = settle(dirfd, names[i], &what);
+            e = settle(dirfd, names[i], what, sizeof what);
             if (e) {
                 dbi_error_set(err, DRAWBAR_EIO, NULL, 0, NULL, NULL,
                               "cannot settle '%s/%s' left by an earlier run "
