@@ -926,6 +926,132 @@ static void test_interrupted_commit_rolled_forward(void **state)
     rm_rf(dir);
 }
 
+/* Argument and state errors: each fails with its own status and message,
+ * and leaves nothing behind. */
+static void test_error_paths(void **state)
+{
+    (void)state;
+    char dir[64], p[512], big[5000];
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_outfile o;
+    drawbar_outset *s = NULL;
+    FILE *f;
+    make_tmpdir(dir, sizeof dir);
+    /* one file */
+    assert_int_equal(drawbar_outfile_open(&o, "", 0, &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outfile_open(&o, NULL, 0, &err), DRAWBAR_EINVAL);
+    memset(big, 'x', sizeof big - 1);
+    big[sizeof big - 1] = '\0';
+    assert_int_equal(drawbar_outfile_open(&o, big, 0, &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outfile_open(&o, dir, 0, &err), DRAWBAR_EIO);
+    assert_non_null(strstr(err.message, strerror(EISDIR)));
+    memset(&o, 0, sizeof o);
+    assert_int_equal(drawbar_outfile_commit(&o, &err), DRAWBAR_EINVAL);
+    drawbar_outfile_abort(&o);
+    drawbar_outfile_abort(NULL);
+    /* sets: bad arguments */
+    assert_int_equal(drawbar_outset_begin(NULL, dir, 0, &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_begin(&s, "", 0, &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_begin(&s, big, 0, &err), DRAWBAR_EINVAL);
+    snprintf(p, sizeof p, "%s/no/such", dir);
+    assert_int_equal(drawbar_outset_begin(&s, p, 0, &err), DRAWBAR_EIO);
+    assert_non_null(strstr(err.message, "cannot create the directory"));
+    assert_int_equal(drawbar_outset_commit(NULL, &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_abort_signal_safe(NULL),
+                     DRAWBAR_OUTSET_INACTIVE);
+    assert_int_equal(drawbar_outset_note(NULL, "k", "v", &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_path(NULL, "a", p, sizeof p, &err),
+                     DRAWBAR_EINVAL);
+    assert_string_equal(drawbar_outset_dir(NULL), "");
+    assert_int_equal(drawbar_outset_verify(NULL, &err), DRAWBAR_EINVAL);
+    snprintf(p, sizeof p, "%s/no/such", dir);
+    assert_int_equal(drawbar_outset_verify(p, &err), DRAWBAR_EIO);
+    assert_int_equal(drawbar_outset_verify(dir, &err), DRAWBAR_EIO);
+    assert_non_null(strstr(err.message, "no manifest.txt"));
+    put(dir, DRAWBAR_OUTSET_MANIFEST, "format = 2\n");
+    assert_int_equal(drawbar_outset_verify(dir, &err), DRAWBAR_EIO);
+    assert_non_null(strstr(err.message, "not a drawbar manifest"));
+    put(dir, DRAWBAR_OUTSET_MANIFEST,
+        "format = 1\nfile = 3 fnv1a64:0000000000000000 gone.csv\n");
+    assert_int_equal(drawbar_outset_verify(dir, &err), DRAWBAR_EIO);
+    assert_non_null(strstr(err.message, "gone.csv"));
+    /* an active set */
+    assert_int_equal(drawbar_outset_begin(&s, dir, 0, &err), DRAWBAR_OK);
+    assert_int_equal(drawbar_outset_path(s, "a.csv", p, 8, &err),
+                     DRAWBAR_EINVAL); /* no room for the path */
+    assert_int_equal(drawbar_outset_path(s, "a.csv", NULL, 0, &err),
+                     DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_fopen(s, "a.csv", NULL, &err),
+                     DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_fclose(s, stderr, &err), DRAWBAR_EINVAL);
+    snprintf(p, sizeof p, "%s/sub", dir);
+    assert_int_equal(mkdir(p, 0755), 0);
+    assert_int_equal(drawbar_outset_fopen(s, "sub", &f, &err), DRAWBAR_EIO);
+    assert_non_null(strstr(err.message, "is a directory"));
+    assert_null(f);
+    for (int i = 0; i < DRAWBAR_OUTSET_FILES_MAX; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "f%d", i);
+        assert_int_equal(drawbar_outset_path(s, name, p, sizeof p, &err),
+                         DRAWBAR_OK);
+    }
+    assert_int_equal(drawbar_outset_path(s, "one-more", p, sizeof p, &err),
+                     DRAWBAR_EINVAL);
+    assert_non_null(strstr(err.message, "too many files"));
+    /* aborted by the signal-safe call: later calls fail, commit frees */
+    assert_int_equal(drawbar_outset_abort_signal_safe(s), DRAWBAR_OUTSET_ABORTED);
+    assert_int_equal(drawbar_outset_abort_signal_safe(s), DRAWBAR_OUTSET_INACTIVE);
+    assert_int_equal(drawbar_outset_note(s, "k", "v", &err), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_outset_commit(s, &err), DRAWBAR_EINVAL);
+    assert_non_null(strstr(err.message, "interrupted"));
+    assert_int_equal(hidden_leftovers(dir), 0);
+    /* the same, freed by abort instead */
+    assert_int_equal(drawbar_outset_begin(&s, dir, 0, &err), DRAWBAR_OK);
+    assert_int_equal(drawbar_outset_fopen(s, "x.csv", &f, &err), DRAWBAR_OK);
+    fputs("x\n", f);
+    assert_int_equal(drawbar_outset_abort_signal_safe(s), DRAWBAR_OUTSET_ABORTED);
+    drawbar_outset_abort(s);
+    assert_int_equal(hidden_leftovers(dir), 0);
+    assert_false(exists(dir, "x.csv"));
+    rm_rf(dir);
+}
+
+/* As nobody: a folder the user cannot write is refused by begin. */
+static int begin_in_readonly(const char *dir)
+{
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_outset *s;
+    drawbar_outfile o;
+    char path[128];
+    int rc = drawbar_outset_begin(&s, dir, 0, &err);
+    if (rc == DRAWBAR_OK) {
+        drawbar_outset_abort(s);
+        return 1;
+    }
+    if (rc != DRAWBAR_EIO || !strstr(err.message, dir))
+        return 2;
+    snprintf(path, sizeof path, "%s/new.csv", dir);
+    rc = drawbar_outfile_open(&o, path, DRAWBAR_OUTFILE_STREAM, &err);
+    if (rc != DRAWBAR_EIO || !strstr(err.message, "is not writable"))
+        return 3;
+    return 0;
+}
+
+static void test_readonly_folder_refused(void **state)
+{
+    (void)state;
+    char dir[64];
+    make_tmpdir(dir, sizeof dir);
+    assert_int_equal(chmod(dir, 0555), 0);
+    int rc = as_nobody(begin_in_readonly, dir);
+    if (rc == 99)
+        skip();
+    assert_int_equal(rc, 0);
+    assert_int_equal(hidden_leftovers(dir), 0);
+    assert_int_equal(chmod(dir, 0700), 0);
+    rm_rf(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -945,6 +1071,8 @@ int main(void)
         cmocka_unit_test(test_sigint_at_many_points),
         cmocka_unit_test(test_killed_run_cleaned),
         cmocka_unit_test(test_interrupted_commit_rolled_forward),
+        cmocka_unit_test(test_error_paths),
+        cmocka_unit_test(test_readonly_folder_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
