@@ -239,7 +239,7 @@ DRAWBAR_API int drawbar_outset_fopen(drawbar_outset *set, const char *name,
 /* Close a stream from drawbar_outset_fopen() early (to free the descriptor
  * or to see a write error at once): ferror, fflush, fsync, fclose.  Returns
  * DRAWBAR_OK, DRAWBAR_EINVAL (not a stream of this set) or DRAWBAR_EIO (the
- * run should then be aborted).  The stream is closed in every case. */
+ * run should then be aborted; the stream is closed all the same). */
 DRAWBAR_API int drawbar_outset_fclose(drawbar_outset *set, FILE *f,
                                       drawbar_error *err);
 
