@@ -76,9 +76,14 @@ enum drawbar_status {
     DRAWBAR_ENOCONV = 3,  /* the solver did not reach the residual tolerance */
     DRAWBAR_ENOMEM = 4,   /* an allocation failed */
     DRAWBAR_EUNKNOWN = 5, /* unknown name (parameter, preset) */
-    DRAWBAR_ERANGE = 6    /* a requested point is outside the computable range
+    DRAWBAR_ERANGE = 6,   /* a requested point is outside the computable range
                              (e.g. a wheel load no entry angle up to the
                              model's largest, 1.4 rad = 80 deg, can carry) */
+    /* 7..15 are reserved for the physics and numerics */
+    DRAWBAR_EIO = 16,     /* a file could not be created, written, synced,
+                             renamed or removed (the message gives errno's
+                             text), or a set on disk is not complete */
+    DRAWBAR_EBUSY = 17    /* an output folder is locked by another run */
 };
 
 /* A short English description of a status code ("no equilibrium: ...").

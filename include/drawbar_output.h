@@ -48,18 +48,8 @@
 extern "C" {
 #endif
 
-/*
- * Status codes of the writers, beside enum drawbar_status (drawbar.h).
- * INTEGRATION NOTE: these belong at the end of enum drawbar_status and in
- * drawbar_strerror(); until they are moved there drawbar_strerror() calls
- * them "unknown status" (the drawbar_error message is always complete).
- */
-enum drawbar_output_status {
-    DRAWBAR_EIO = 16,  /* a file could not be created, written, synced,
-                          renamed or removed (the message gives errno's
-                          text), or a set on disk is not complete */
-    DRAWBAR_EBUSY = 17 /* the output folder is locked by another run */
-};
+/* The writers return DRAWBAR_OK, DRAWBAR_EINVAL, DRAWBAR_ENOMEM, DRAWBAR_EIO
+ * or DRAWBAR_EBUSY (enum drawbar_status, drawbar.h). */
 
 #define DRAWBAR_OUTPUT_PATH_MAX 4096
 

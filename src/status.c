@@ -23,6 +23,11 @@ const char *drawbar_strerror(int status)
     case DRAWBAR_ERANGE:
         return "out of the computable range (e.g. a wheel load that no "
                "entry angle up to 1.4 rad, 80 degrees, can carry)";
+    case DRAWBAR_EIO:
+        return "input/output error: a file could not be written, synced, "
+               "renamed or removed";
+    case DRAWBAR_EBUSY:
+        return "busy: the output folder is in use by another drawbar run";
     default:
         return "unknown status";
     }
