@@ -40,14 +40,14 @@ file(GLOB DRAWBAR_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
 add_library(drawbar STATIC ${DRAWBAR_SRC})
 target_include_directories(drawbar PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
                                    PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(drawbar PUBLIC PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C ${M_LIB})
+target_link_libraries(drawbar PUBLIC PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C ${CSV_LIB} ${M_LIB})
 
 # ---- the command-line tool: parses, validates, prints, plots ------------
 file(GLOB DRAWBAR_CLI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
 list(FILTER DRAWBAR_CLI_SRC EXCLUDE REGEX ".*/main\\.c$")
 add_library(drawbar_cli STATIC ${DRAWBAR_CLI_SRC})
 target_include_directories(drawbar_cli PUBLIC ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(drawbar_cli PUBLIC drawbar PkgConfig::INIH PkgConfig::PLPLOT ${CSV_LIB})
+target_link_libraries(drawbar_cli PUBLIC drawbar PkgConfig::PLPLOT)
 if(EXISTS ${PROJECT_SOURCE_DIR}/cli/main.c)
   add_executable(drawbar_exe cli/main.c)
   set_target_properties(drawbar_exe PROPERTIES OUTPUT_NAME drawbar)

@@ -28,8 +28,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <ini.h>
-
 #include "cmd_study.h"
 #include "commands.h"
 #include "units.h"
@@ -81,135 +79,15 @@ static const char ballast_usage[] =
     "wheel load), 3 no equilibrium at any split, 4 the solver did not\n"
     "converge.\n";
 
-typedef struct {
-    double front, rear, max_mass, min_share;
-    int have_front, have_rear, have_max, have_share;
-    int in_ballast;
-    char err[512];
-    const char *file;
-    drawbar_tyre_load_table table[2]; /* tyre_table_front / _rear */
-    int have_table[2];
-} ballast_ini;
-
-/*
- * Parse a load/inflation table "PRESSURE:LOAD, PRESSURE:LOAD, ..." (a
- * pressure with its unit, a bare number Pa; a load as a mass, kg or t, or
- * a force, N or kN) into *tb: 2..DRAWBAR_TYRE_TABLE_MAX rows, pressures
- * increasing, loads not decreasing.  Returns 0, or -1 with a message.
- */
+/* A tyre table of --tyre-table-front / --tyre-table-rear. */
 static int parse_tyre_table(const char *text, drawbar_tyre_load_table *tb,
                             char *err, size_t errlen)
 {
-    memset(tb, 0, sizeof *tb);
-    const char *p = text;
-    for (;;) {
-        const char *comma = strchr(p, ',');
-        size_t len = comma ? (size_t)(comma - p) : strlen(p);
-        char row[128], e[256];
-        if (len >= sizeof row) {
-            snprintf(err, errlen, "a row is too long");
-            return -1;
-        }
-        memcpy(row, p, len);
-        row[len] = '\0';
-        char *colon = strchr(row, ':');
-        if (!colon) {
-            snprintf(err, errlen, "'%.100s' is not PRESSURE:LOAD (e.g. "
-                     "1.2bar:3900kg)", row);
-            return -1;
-        }
-        *colon = '\0';
-        if (tb->npoints >= DRAWBAR_TYRE_TABLE_MAX) {
-            snprintf(err, errlen, "more than %d rows", DRAWBAR_TYRE_TABLE_MAX);
-            return -1;
-        }
-        double pr, ld;
-        if (cli_parse_quantity(row, "pressure", &pr, e, sizeof e) != 0) {
-            snprintf(err, errlen, "pressure '%.60s': %.150s", row, e);
-            return -1;
-        }
-        if (cli_parse_quantity(colon + 1, "mass", &ld, e, sizeof e) == 0)
-            ld *= DRAWBAR_G;
-        else if (cli_parse_quantity(colon + 1, "force", &ld, e, sizeof e)
-                 != 0) {
-            snprintf(err, errlen, "load '%.60s': not a mass (kg, t) or a force "
-                     "(N, kN)", colon + 1);
-            return -1;
-        }
-        if (!(pr > 0.0) || !(ld > 0.0)) {
-            snprintf(err, errlen, "'%.60s:%.60s': pressure and load must be "
-                     "positive", row, colon + 1);
-            return -1;
-        }
-        int i = tb->npoints;
-        if (i > 0 && !(pr > tb->pressure[i - 1] && ld >= tb->load[i - 1])) {
-            snprintf(err, errlen, "'%.60s:%.60s': the pressures must increase and "
-                     "the loads must not fall from row to row", row,
-                     colon + 1);
-            return -1;
-        }
-        tb->pressure[i] = pr;
-        tb->load[i] = ld;
-        tb->npoints++;
-        if (!comma)
-            break;
-        p = comma + 1;
-    }
-    if (tb->npoints < 2) {
-        snprintf(err, errlen, "give at least two PRESSURE:LOAD rows");
-        return -1;
-    }
-    return 0;
-}
-
-/* inih handler: only the [ballast] section is read here. */
-static int ballast_ini_handler(void *user, const char *section, const char *name,
-                       const char *value)
-{
-    ballast_ini *b = user;
-    if (strcmp(section, "ballast") != 0)
-        return 1;
-    char e[256];
-    double v;
-    const char *dim = NULL;
-    double *slot = NULL;
-    int *have = NULL;
-    if (!strcmp(name, "front_carrier")) {
-        dim = "length"; slot = &b->front; have = &b->have_front;
-    } else if (!strcmp(name, "rear_ballast")) {
-        dim = "length"; slot = &b->rear; have = &b->have_rear;
-    } else if (!strcmp(name, "max_mass")) {
-        dim = "mass"; slot = &b->max_mass; have = &b->have_max;
-    } else if (!strcmp(name, "min_front_share")) {
-        dim = "ratio"; slot = &b->min_share; have = &b->have_share;
-    } else if (!strcmp(name, "tyre_table_front")
-               || !strcmp(name, "tyre_table_rear")) {
-        int k = !strcmp(name, "tyre_table_rear");
-        if (parse_tyre_table(value, &b->table[k], e, sizeof e) != 0) {
-            if (!b->err[0])
-                snprintf(b->err, sizeof b->err, "%.200s: [ballast]: %s: %.250s",
-                         b->file, name, e);
-            return 0;
-        }
-        b->have_table[k] = 1;
-        return 1;
-    } else {
-        if (!b->err[0])
-            snprintf(b->err, sizeof b->err, "%s: [ballast]: %s: unknown key "
-                     "(allowed: front_carrier, rear_ballast, max_mass, "
-                     "min_front_share, tyre_table_front, tyre_table_rear)",
-                     b->file, name);
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_tyre_table_parse(text, tb, &e) == DRAWBAR_OK)
         return 0;
-    }
-    if (cli_parse_quantity(value, dim, &v, e, sizeof e) != 0) {
-        if (!b->err[0])
-            snprintf(b->err, sizeof b->err, "%s: [ballast]: %s: %s", b->file,
-                     name, e);
-        return 0;
-    }
-    *slot = v;
-    *have = 1;
-    return 1;
+    cli_copy_msg(err, errlen, e.message);
+    return -1;
 }
 
 static int parse_opt(cli_args *a, const char *opt, const char *text,
@@ -389,24 +267,18 @@ int cmd_ballast(int argc, char **argv)
     drawbar_ballast_options o;
     drawbar_ballast_options_default(&o);
     /* [ballast] of a tractor file (a preset has none) */
-    if (!cli_find_tractor_preset(setup.tractor_arg)) {
-        ballast_ini b;
-        memset(&b, 0, sizeof b);
-        b.file = setup.tractor_arg;
-        int r = ini_parse(setup.tractor_arg, ballast_ini_handler, &b);
-        if (b.err[0]) {
-            cli_error_msg("%s", b.err);
-            return CLI_EXIT_USAGE;
-        }
-        if (r == 0) {
-            if (b.have_front) o.front_arm = b.front;
-            if (b.have_rear) o.rear_arm = b.rear;
-            if (b.have_max) o.max_mass = b.max_mass;
-            if (b.have_share) o.min_front_share = b.min_share;
-            for (int k = 0; k < 2; k++)
-                if (b.have_table[k])
-                    po.table[k] = b.table[k];
-        }
+    int status = cli_setup_load(&setup);
+    if (status != CLI_EXIT_OK)
+        return status;
+    if (setup.has_ballast) {
+        const drawbar_ballast_file *b = &setup.ballast;
+        if (b->has_front_carrier) o.front_arm = b->front_carrier;
+        if (b->has_rear_ballast) o.rear_arm = b->rear_ballast;
+        if (b->has_max_mass) o.max_mass = b->max_mass;
+        if (b->has_min_front_share) o.min_front_share = b->min_front_share;
+        for (int k = 0; k < 2; k++)
+            if (b->has_tyre_table[k])
+                po.table[k] = b->tyre_table[k];
     }
     for (int k = 0; k < 2; k++) {
         char te[256];
@@ -434,9 +306,6 @@ int cmd_ballast(int argc, char **argv)
     if (!(o.min_front_share >= 0.0 && o.min_front_share < 0.95))
         return cli_usage_error(&a, "--min-front-share: must be from 0 to 95 %%");
 
-    int status = cli_setup_load(&setup);
-    if (status != CLI_EXIT_OK)
-        return status;
     const drawbar_tractor *t = &setup.tractor;
     char err[256];
     double F;

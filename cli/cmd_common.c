@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "input.h"
+#include "drawbar_io.h"
 #include "units.h"
 
 const char cli_setup_help[] =
@@ -37,16 +37,6 @@ const char cli_setup_help[] =
  * drive=2wd works too); cli_setup_load applies it to the tractor. */
 static const char drive_mfwd[] = "drive=mfwd";
 static const char drive_2wd[] = "drive=2wd";
-
-/* "mfwd" or "2wd" to enum drawbar_drive; -1 otherwise. */
-static int parse_drive(const char *text)
-{
-    if (strcmp(text, "mfwd") == 0 || strcmp(text, "MFWD") == 0)
-        return DRAWBAR_DRIVE_MFWD;
-    if (strcmp(text, "2wd") == 0 || strcmp(text, "2WD") == 0)
-        return DRAWBAR_DRIVE_2WD;
-    return -1;
-}
 
 void cli_setup_init(cli_setup *s)
 {
@@ -78,7 +68,7 @@ int cli_setup_option(cli_setup *s, cli_args *a)
         const char *v = cli_args_value(a);
         if (!v)
             return -1;
-        int d = parse_drive(v);
+        int d = drawbar_drive_index(v);
         if (d < 0) {
             cli_usage_error(a, "--drive: '%s' is not a drive mode: allowed "
                             "mfwd, 2wd", v);
@@ -121,35 +111,20 @@ const drawbar_soil_preset *cli_find_soil_preset(const char *name)
     return NULL;
 }
 
-/* Print an input error; the messages of input.c are complete already, we
+/* Print an input error; the library's messages are complete already, we
  * only add the program prefix when they lack it. */
-static void print_input_error(const cli_error *err)
+static void print_input_error(const drawbar_error *err)
 {
-    if (strncmp(err->msg, "drawbar", 7) == 0)
-        fprintf(stderr, "%s\n", err->msg);
+    if (strncmp(err->message, "drawbar", 7) == 0)
+        fprintf(stderr, "%s\n", err->message);
     else
-        fprintf(stderr, "drawbar: %s\n", err->msg);
+        fprintf(stderr, "drawbar: %s\n", err->message);
 }
 
-int cli_setup_load(cli_setup *s)
+/* The soils of s: --soil-front / --soil-rear, else --soil, else the
+ * tractor preset's test soil, else lete-sand. */
+static int load_soils(cli_setup *s, drawbar_error *err)
 {
-    cli_error err;
-    memset(&err, 0, sizeof err);
-    if (cli_load_tractor(s->tractor_arg, &s->tractor, &err) != 0) {
-        print_input_error(&err);
-        return CLI_EXIT_USAGE;
-    }
-    s->tractor_preset = cli_find_tractor_preset(s->tractor_arg);
-    if (s->wheel_model_arg) {
-        int m = drawbar_wheel_model_index(s->wheel_model_arg);
-        if (m < 0) {
-            cli_error_msg("--wheel-model: '%s' is not a wheel model: one of "
-                          "wong-reece, brixius, wismer-luth, zoz, schreiber",
-                          s->wheel_model_arg);
-            return CLI_EXIT_USAGE;
-        }
-        s->tractor.wheel_model = m;
-    }
     const char *def = "lete-sand";
     if (s->tractor_preset && s->tractor_preset->default_soil
         && s->tractor_preset->default_soil[0])
@@ -157,31 +132,17 @@ int cli_setup_load(cli_setup *s)
     const char *both = s->soil_arg ? s->soil_arg : def;
     s->soil_front_name = s->soil_front_arg ? s->soil_front_arg : both;
     s->soil_rear_name = s->soil_rear_arg ? s->soil_rear_arg : both;
-    if (cli_load_soil(s->soil_front_name, &s->soil_front, &err) != 0) {
-        print_input_error(&err);
+    if (drawbar_soil_load(s->soil_front_name, &s->soil_front, err) != DRAWBAR_OK
+        || drawbar_soil_load(s->soil_rear_name, &s->soil_rear, err) != DRAWBAR_OK) {
+        print_input_error(err);
         return CLI_EXIT_USAGE;
     }
-    if (cli_load_soil(s->soil_rear_name, &s->soil_rear, &err) != 0) {
-        print_input_error(&err);
-        return CLI_EXIT_USAGE;
-    }
-    for (int i = 0; i < s->nsets; i++) {
-        if (strncmp(s->sets[i], "drive=", 6) == 0) {
-            int d = parse_drive(s->sets[i] + 6);
-            if (d < 0) {
-                cli_error_msg("--set: drive: '%s' is not a drive mode: "
-                              "allowed mfwd, 2wd", s->sets[i] + 6);
-                return CLI_EXIT_USAGE;
-            }
-            s->tractor.drive = d;
-            continue;
-        }
-        if (cli_apply_set(s->sets[i], &s->tractor, &s->soil_front,
-                          &s->soil_rear, &err) != 0) {
-            print_input_error(&err);
-            return CLI_EXIT_USAGE;
-        }
-    }
+    return CLI_EXIT_OK;
+}
+
+/* The whole-object checks after the overrides. */
+static int check_setup(const cli_setup *s)
+{
     char msg[512];
     if (drawbar_tractor_check(&s->tractor, msg, sizeof msg) != DRAWBAR_OK) {
         cli_error_msg("tractor %s: %s", s->tractor_arg, msg);
@@ -212,6 +173,41 @@ int cli_setup_load(cli_setup *s)
     return CLI_EXIT_OK;
 }
 
+int cli_setup_load(cli_setup *s)
+{
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_tractor_file tf;
+    if (drawbar_tractor_file_load(s->tractor_arg, &tf, &err) != DRAWBAR_OK) {
+        print_input_error(&err);
+        return CLI_EXIT_USAGE;
+    }
+    s->tractor = tf.tractor;
+    s->has_ballast = tf.has_ballast;
+    s->ballast = tf.ballast;
+    s->tractor_preset = cli_find_tractor_preset(s->tractor_arg);
+    if (s->wheel_model_arg) {
+        int m = drawbar_wheel_model_index(s->wheel_model_arg);
+        if (m < 0) {
+            cli_error_msg("--wheel-model: '%s' is not a wheel model: one of "
+                          "wong-reece, brixius, wismer-luth, zoz, schreiber",
+                          s->wheel_model_arg);
+            return CLI_EXIT_USAGE;
+        }
+        s->tractor.wheel_model = m;
+    }
+    int rc = load_soils(s, &err);
+    if (rc != CLI_EXIT_OK)
+        return rc;
+    for (int i = 0; i < s->nsets; i++) {
+        if (drawbar_apply_set(s->sets[i], &s->tractor, &s->soil_front,
+                              &s->soil_rear, &err) != DRAWBAR_OK) {
+            print_input_error(&err);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    return check_setup(s);
+}
+
 int cli_status_exit(int status, const char *what)
 {
     cli_error_msg("%s: %s", what, drawbar_strerror(status));
@@ -234,32 +230,12 @@ int cli_status_exit(int status, const char *what)
 int cli_parse_pull(const char *text, double W, double *F, char *err,
                    size_t errlen)
 {
-    size_t len = strlen(text);
-    while (len > 0 && isspace((unsigned char)text[len - 1]))
-        len--;
-    if (len > 1 && text[len - 1] == 'W') {
-        /* "0.3W", "0.3 W", "0.3*W": a fraction of the weight. */
-        char buf[128];
-        size_t m = len - 1;
-        while (m > 0 && (isspace((unsigned char)text[m - 1]) || text[m - 1] == '*'))
-            m--;
-        if (m > 0 && m < sizeof buf) {
-            memcpy(buf, text, m);
-            buf[m] = '\0';
-            /* the same number syntax as everywhere (no hex, NaN, Inf), and
-             * a product that stays finite ("2e307W" would overflow) */
-            double x;
-            if (cli_parse_quantity(buf, "none", &x, NULL, 0) == 0 &&
-                isfinite(x * W)) {
-                *F = x * W;
-                return 0;
-            }
-        }
-        snprintf(err, errlen, "'%s' is not a fraction of the weight such as 0.3W",
-                 text);
-        return -1;
-    }
-    return cli_parse_quantity(text, "force", F, err, errlen);
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_pull_parse(text, W, F, &e) == DRAWBAR_OK)
+        return 0;
+    if (err && errlen)
+        cli_copy_msg(err, errlen, e.message);
+    return -1;
 }
 
 int cli_finish_stdout(int status)

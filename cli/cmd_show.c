@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "commands.h"
-#include "input.h"
 #include "outfile.h"
 
 static const char show_usage[] =
@@ -100,17 +99,17 @@ int cmd_show(int argc, char **argv)
                                "(see 'drawbar presets')", what, what,
                                is_tractor ? "standard" : "lete-sand");
 
-    drawbar_tractor t;
+    drawbar_tractor_file tf;
     drawbar_soil front, rear;
-    cli_error err;
-    memset(&err, 0, sizeof err);
-    memset(&t, 0, sizeof t);
-    int rc = is_tractor ? cli_load_tractor(name, &t, &err)
-                        : cli_load_soil(name, &front, &err);
-    if (rc != 0) {
-        cli_error_msg("%s", err.msg);
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_tractor_file_init(&tf);
+    int rc = is_tractor ? drawbar_tractor_file_load(name, &tf, &err)
+                        : drawbar_soil_load(name, &front, &err);
+    if (rc != DRAWBAR_OK) {
+        cli_error_msg("%s", err.message);
         return CLI_EXIT_USAGE;
     }
+    drawbar_tractor t = tf.tractor;
     if (is_tractor) {
         (void)drawbar_soil_preset_get("lete-sand", &front);
     } else {
@@ -121,8 +120,8 @@ int cmd_show(int argc, char **argv)
     for (int i = 0; i < nsets; i++) {
         drawbar_soil before = front;
         rear = front;
-        if (cli_apply_set(sets[i], &t, &front, &rear, &err) != 0) {
-            cli_error_msg("%s", err.msg);
+        if (drawbar_apply_set(sets[i], &t, &front, &rear, &err) != DRAWBAR_OK) {
+            cli_error_msg("%s", err.message);
             return CLI_EXIT_USAGE;
         }
         /* A --set of the other kind of input (or of the rear soil only)
@@ -158,12 +157,13 @@ int cmd_show(int argc, char **argv)
         fputc('\n', f);
     }
     /* The preset's notes on derived values hold only without overrides. */
+    tf.tractor = t;
     if (is_tractor)
-        rc = cli_write_tractor_ini(f, &t, nsets ? NULL
-                                   : cli_find_tractor_preset(name));
+        rc = drawbar_tractor_file_write(f, &tf, nsets ? NULL
+                                        : cli_find_tractor_preset(name), NULL);
     else
-        rc = cli_write_soil_ini(f, &front, nsets ? NULL
-                                : cli_find_soil_preset(name));
+        rc = drawbar_soil_write(f, &front, nsets ? NULL
+                                : cli_find_soil_preset(name), NULL);
     if (output_arg) {
         if (rc != 0) {
             cli_outfile_abort(&o);

@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "drawbar.h"
+#include "drawbar_io.h"
 #include "outfile.h"
 
 /* drawbar solve: one operating point (cmd_solve.c). */
@@ -69,6 +70,8 @@ typedef struct {
     const drawbar_tractor_preset *tractor_preset; /* NULL for a file */
     drawbar_tractor tractor;
     drawbar_soil soil_front, soil_rear;
+    int has_ballast;              /* the tractor file's [ballast] */
+    drawbar_ballast_file ballast;
     const char *wheel_model_arg; /* --wheel-model NAME (NULL: the tractor's,
                                     i.e. the file's wheel_model key, else
                                     wong-reece) */

@@ -1,25 +1,42 @@
 /*
- * units.h -- quantities with units at the edges of drawbar (input files and
- * command-line flags).  Inside, everything is SI.
+ * units.h -- the CLI's thin glue over drawbar_quantity_parse and
+ * drawbar_units_for (drawbar_io.h): the message into a char buffer.
  */
 #ifndef DRAWBAR_CLI_UNITS_H
 #define DRAWBAR_CLI_UNITS_H
 
 #include <stddef.h>
+#include <stdio.h>
+#include <string.h>
 
-/*
- * Parse "27.5kN", "27500 N", "0.56m", "600 mm", "44%", "46 deg", "0.9 kPa",
- * "1.2bar", "7380 kg" into an SI value.  dimension is a drawbar_param
- * dimension ("length", "force", "mass", "pressure", "angle", "ratio",
- * "none", "modulus", "speed", "angular_speed", "torque", "power").  A bare
- * number is taken as SI.  On failure returns -1 and writes a message such
- * as "unknown unit 'kgf' (allowed for a force: N, kN, MN)" or "'abc' is not
- * a number" into err; NaN and Inf are rejected.
- */
-int cli_parse_quantity(const char *text, const char *dimension, double *si,
-                       char *err, size_t errlen);
+#include "drawbar_io.h"
 
-/* The units accepted for a dimension, as a comma-separated list ("N, kN"). */
-const char *cli_units_for(const char *dimension);
+/* Copy a library message into a caller's buffer of n bytes (cut). */
+static inline void cli_copy_msg(char *dst, size_t n, const char *src)
+{
+    size_t len = strlen(src);
+    if (n == 0)
+        return;
+    if (len >= n)
+        len = n - 1;
+    memcpy(dst, src, len);
+    dst[len] = '\0';
+}
+
+static inline int cli_parse_quantity(const char *text, const char *dimension,
+                                     double *si, char *err, size_t errlen)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_quantity_parse(text, dimension, si, &e) == DRAWBAR_OK)
+        return 0;
+    if (err && errlen)
+        cli_copy_msg(err, errlen, e.message);
+    return -1;
+}
+
+static inline const char *cli_units_for(const char *dimension)
+{
+    return drawbar_units_for(dimension);
+}
 
 #endif

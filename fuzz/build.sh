@@ -4,10 +4,11 @@
 #
 # Usage: bash fuzz/build.sh [OUTDIR]        (default: build-fuzz)
 #
-# The sources of src/ and the input readers of cli/ are compiled with
+# The sources of src/ (the file readers are library code) and the
+# argument parser of cli/ (for fuzz_args) are compiled with
 # coverage instrumentation (-fsanitize=fuzzer-no-link), then each
 # fuzz/fuzz_NAME.c is linked with -fsanitize=fuzzer into OUTDIR/fuzz_NAME.
-# inih, cminpack, LAPACKE and libcsv come from the Debian packages and are
+# cminpack, LAPACKE and libcsv come from the Debian packages and are
 # not instrumented: the fuzzers explore our code, not theirs.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,16 +28,11 @@ sed -e "s/@PROJECT_VERSION_MAJOR@/$vmaj/" -e "s/@PROJECT_VERSION_MINOR@/$vmin/" 
 
 export FUZZ_CFLAGS="-std=c11 -g -O1 -Wall -Wextra -Werror -ffp-contract=off -fopenmp
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -I$root/include -I$out/include -I$root/src -I$root/cli $(pkg-config --cflags inih cminpack lapacke)"
-libs="$(pkg-config --libs inih cminpack lapacke) -lcsv -lm"
+    -I$root/include -I$out/include -I$root/src -I$root/cli $(pkg-config --cflags cminpack lapacke)"
+libs="$(pkg-config --libs cminpack lapacke) -lcsv -lm"
 
-# The CLI files the targets need: the readers and what they call.
-cli_src="args.c units.c input.c cmd_common.c outfile.c"
-have_testdata=0
-if [ -f "$root/cli/testdata.c" ] && [ -f "$root/cli/testdata.h" ]; then
-    cli_src="$cli_src testdata.c"
-    have_testdata=1
-fi
+# The CLI files fuzz_args needs: the argument parser and what it calls.
+cli_src="args.c cmd_common.c outfile.c"
 srcs=("$root"/src/*.c)
 for n in $cli_src; do srcs+=("$root/cli/$n"); done
 
@@ -49,11 +45,6 @@ printf '%s\n' "${srcs[@]}" | xargs -P "$(nproc)" -I{} sh -c \
 
 targets=()
 for t in "$root"/fuzz/fuzz_*.c; do
-    name=$(basename "${t%.c}")
-    if [ "$name" = fuzz_testdata ] && [ "$have_testdata" = 0 ]; then
-        echo "fuzz/build.sh: cli/testdata.c not there yet: skipping $name" >&2
-        continue
-    fi
     targets+=("$t")
 done
 # shellcheck disable=SC2016

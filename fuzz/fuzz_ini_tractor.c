@@ -1,52 +1,47 @@
 /*
- * fuzz_ini_tractor.c -- the tractor INI reader (cli_load_tractor) on
- * arbitrary bytes.
+ * fuzz_ini_tractor.c -- the library's tractor-file reader
+ * (drawbar_tractor_file_read_buffer) on arbitrary bytes.
  *
  * Properties checked beyond "no crash, no hang, no sanitizer report":
- *  - a rejected file has a message;
+ *  - a rejected file has a message and a status;
  *  - an accepted tractor passes drawbar_tractor_check, is written by
- *    cli_write_tractor_ini and read back bit for bit;
+ *    drawbar_tractor_file_write and read back bit for bit (every section);
  *  - it solves at 0.25 W on LETE sand to a documented status (verified,
  *    finite point when OK).
  */
 #include "fuzz_common.h"
 
-#include "input.h"
-
-static int same_tractor(const drawbar_tractor *a, const drawbar_tractor *b)
-{
-    return a->W == b->W && a->B == b->B && a->K_M == b->K_M &&
-           a->r_f == b->r_f && a->r_r == b->r_r && a->b_f == b->b_f &&
-           a->b_r == b->b_r && a->h == b->h && a->L == b->L &&
-           a->eta_tr == b->eta_tr && a->tau_tr == b->tau_tr &&
-           a->drive == b->drive;
-}
+#include "drawbar_io.h"
+#include "../tests/io_same.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    const char *path = fuzz_write_file(0, data, size);
-    drawbar_tractor t;
-    cli_error err;
-    memset(&t, 0, sizeof t);
-    memset(&err, 0, sizeof err);
-    if (cli_load_tractor(path, &t, &err) != 0) {
-        FUZZ_ASSERT(fuzz_message_ok(err.msg, sizeof err.msg));
+    drawbar_tractor_file tf;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    if (drawbar_tractor_file_read_buffer((const char *)data, size, "fuzz.ini",
+                                         &tf, &err) != DRAWBAR_OK) {
+        FUZZ_ASSERT(err.status != DRAWBAR_OK);
+        FUZZ_ASSERT(fuzz_message_ok(err.message, sizeof err.message));
         return 0;
     }
-    FUZZ_ASSERT(drawbar_tractor_check(&t, NULL, 0) == DRAWBAR_OK);
+    FUZZ_ASSERT(drawbar_tractor_check(&tf.tractor, NULL, 0) == DRAWBAR_OK);
 
-    const char *copy = fuzz_path(1);
-    FILE *f = fopen(copy, "w");
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
     FUZZ_ASSERT(f != NULL);
-    FUZZ_ASSERT(cli_write_tractor_ini(f, &t, NULL) == 0);
+    FUZZ_ASSERT(drawbar_tractor_file_write(f, &tf, NULL, &err) == DRAWBAR_OK);
     FUZZ_ASSERT(fclose(f) == 0);
-    drawbar_tractor back;
-    memset(&back, 0, sizeof back);
-    FUZZ_ASSERT(cli_load_tractor(copy, &back, &err) == 0);
-    FUZZ_ASSERT(same_tractor(&t, &back));
+    drawbar_tractor_file back;
+    int rc = drawbar_tractor_file_read_buffer(text, len, "copy.ini", &back, &err);
+    if (rc != DRAWBAR_OK)
+        fprintf(stderr, "%s\n", err.message);
+    FUZZ_ASSERT(rc == DRAWBAR_OK);
+    FUZZ_ASSERT(io_same_tractor_file(&tf, &back));
+    free(text);
 
     drawbar_soil sand;
     FUZZ_ASSERT(drawbar_soil_preset_get("lete-sand", &sand) == DRAWBAR_OK);
-    fuzz_check_solve(&t, &sand, 0.25 * t.W);
+    fuzz_check_solve(&tf.tractor, &sand, 0.25 * tf.tractor.W);
     return 0;
 }

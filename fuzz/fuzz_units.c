@@ -13,8 +13,7 @@
  */
 #include "fuzz_common.h"
 
-#include "commands.h"
-#include "units.h"
+#include "drawbar_io.h"
 
 static const char *const fuzz_dimensions[] = {
     "length", "force",  "mass",          "pressure", "angle",
@@ -22,13 +21,12 @@ static const char *const fuzz_dimensions[] = {
     "none",   "modulus", "no-such-dimension"};
 #define FUZZ_NDIM (sizeof fuzz_dimensions / sizeof fuzz_dimensions[0])
 
-static void check_message(int rc, const char *err, size_t errlen)
+static void check_message(int rc, const drawbar_error *err)
 {
-    if (rc == 0 || errlen == 0)
+    if (rc == DRAWBAR_OK)
         return;
-    FUZZ_ASSERT(memchr(err, '\0', errlen) != NULL);
-    if (errlen > 1)
-        FUZZ_ASSERT(err[0] != '\0');
+    FUZZ_ASSERT(err->status == rc);
+    FUZZ_ASSERT(fuzz_message_ok(err->message, sizeof err->message));
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -36,29 +34,28 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (size < 2)
         return 0;
     const char *dim = fuzz_dimensions[data[0] % FUZZ_NDIM];
-    size_t errlen = data[1];
+    int with_err = data[1] & 1; /* also without a report (NULL) */
     char *text = fuzz_strndup(data + 2, size - 2);
-    char *err = errlen ? malloc(errlen) : NULL;
-    FUZZ_ASSERT(errlen == 0 || err != NULL);
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    drawbar_error *err = with_err ? &e : NULL;
 
     double si = NAN;
-    int rc = cli_parse_quantity(text, dim, &si, err, errlen);
-    FUZZ_ASSERT(rc == 0 || rc == -1);
-    if (rc == 0)
+    int rc = drawbar_quantity_parse(text, dim, &si, err);
+    FUZZ_ASSERT(rc == DRAWBAR_OK || rc == DRAWBAR_EINVAL);
+    if (rc == DRAWBAR_OK)
         FUZZ_ASSERT(isfinite(si));
-    check_message(rc, err, errlen);
-    FUZZ_ASSERT(cli_units_for(dim) != NULL);
+    if (err)
+        check_message(rc, err);
+    FUZZ_ASSERT(drawbar_units_for(dim) != NULL);
 
     /* The same text as a pull of the standard tractor (W = 87.2 kN). */
-    if (errlen > 0) {
-        double F = NAN;
-        rc = cli_parse_pull(text, 87.2e3, &F, err, errlen);
-        FUZZ_ASSERT(rc == 0 || rc == -1);
-        if (rc == 0)
-            FUZZ_ASSERT(isfinite(F));
-        check_message(rc, err, errlen);
-    }
-    free(err);
+    double F = NAN;
+    rc = drawbar_pull_parse(text, 87.2e3, &F, err);
+    FUZZ_ASSERT(rc == DRAWBAR_OK || rc == DRAWBAR_EINVAL);
+    if (rc == DRAWBAR_OK)
+        FUZZ_ASSERT(isfinite(F));
+    if (err)
+        check_message(rc, err);
     free(text);
     return 0;
 }

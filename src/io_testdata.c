@@ -1,10 +1,10 @@
 /*
- * testdata.c -- the CSV reader of drawbar calibrate / validate (see
- * testdata.h).  libcsv parses each line (strict mode: a stray quote is an
+ * io_testdata.c -- the CSV reader of test data (drawbar calibrate /
+ * validate; see drawbar_io.h).  libcsv parses each line (strict mode: a stray quote is an
  * error); this file checks names, counts, numbers and ranges and keeps the
  * line number of every row for the messages.
  */
-#include "testdata.h"
+#include "io_internal.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -16,24 +16,24 @@
 
 #include <csv.h>
 
-static const char *const col_names[CLI_NCOLS] = {
+static const char *const col_names[DRAWBAR_NCOLS] = {
     "F_DP", "F_DP_over_W", "eta_T", "v", "M_e", "omega_e", "s_f", "s_r",
     "K_T", "M_f", "M_r", "W", "s", "H", "M", "z"};
 
 /* Which kind each column belongs to. */
-static const int col_kind[CLI_NCOLS] = {
-    CLI_DATA_TRACTOR, CLI_DATA_TRACTOR, CLI_DATA_TRACTOR, CLI_DATA_TRACTOR,
-    CLI_DATA_TRACTOR, CLI_DATA_TRACTOR, CLI_DATA_TRACTOR, CLI_DATA_TRACTOR,
-    CLI_DATA_TRACTOR, CLI_DATA_TRACTOR, CLI_DATA_TRACTOR, CLI_DATA_WHEEL,
-    CLI_DATA_WHEEL, CLI_DATA_WHEEL, CLI_DATA_WHEEL, CLI_DATA_WHEEL};
+static const int col_kind[DRAWBAR_NCOLS] = {
+    DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR,
+    DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR,
+    DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_TRACTOR, DRAWBAR_DATA_WHEEL,
+    DRAWBAR_DATA_WHEEL, DRAWBAR_DATA_WHEEL, DRAWBAR_DATA_WHEEL, DRAWBAR_DATA_WHEEL};
 
-const char *cli_data_col_name(int c)
+const char *drawbar_data_col_name(int c)
 {
-    return c >= 0 && c < CLI_NCOLS ? col_names[c] : NULL;
+    return c >= 0 && c < DRAWBAR_NCOLS ? col_names[c] : NULL;
 }
 
 #define MAX_FIELDS 64
-#define MAX_FILE (64u << 20)
+#define MAX_FILE ((size_t)DRAWBAR_IO_CSV_MAX)
 
 /* Fields of the line being parsed. */
 typedef struct {
@@ -102,7 +102,7 @@ static char *trim(char *s)
 
 static int col_index(const char *name)
 {
-    for (int c = 0; c < CLI_NCOLS; c++)
+    for (int c = 0; c < DRAWBAR_NCOLS; c++)
         if (strcmp(name, col_names[c]) == 0)
             return c;
     return -1;
@@ -110,7 +110,7 @@ static int col_index(const char *name)
 
 static const char *valid_columns(int kind)
 {
-    return kind == CLI_DATA_TRACTOR
+    return kind == DRAWBAR_DATA_TRACTOR
                ? "test, F_DP or F_DP_over_W, eta_T or v+M_e+omega_e, s_f, s_r, "
                  "K_T, M_f, M_r"
                : "test, W, s, H, M, z";
@@ -120,24 +120,24 @@ static const char *valid_columns(int kind)
 static const char *range_error(int c, double x)
 {
     switch (c) {
-    case CLI_COL_F_DP:
-    case CLI_COL_F_DP_OVER_W:
+    case DRAWBAR_COL_F_DP:
+    case DRAWBAR_COL_F_DP_OVER_W:
         return x > 0 ? NULL : "a drawbar test point needs a positive pull";
-    case CLI_COL_ETA_T:
+    case DRAWBAR_COL_ETA_T:
         return x > 0 && x <= 1 ? NULL : "eta_T must be in (0, 1]";
-    case CLI_COL_V:
-    case CLI_COL_M_E:
-    case CLI_COL_OMEGA_E:
+    case DRAWBAR_COL_V:
+    case DRAWBAR_COL_M_E:
+    case DRAWBAR_COL_OMEGA_E:
         return x > 0 ? NULL : "must be positive";
-    case CLI_COL_S_F:
-    case CLI_COL_S_R:
-    case CLI_COL_S:
+    case DRAWBAR_COL_S_F:
+    case DRAWBAR_COL_S_R:
+    case DRAWBAR_COL_S:
         return x > -1 && x <= 1 ? NULL : "a slip must be in (-1, 1] (a fraction, not %)";
-    case CLI_COL_K_T:
+    case DRAWBAR_COL_K_T:
         return NULL;
-    case CLI_COL_W:
+    case DRAWBAR_COL_W:
         return x > 0 ? NULL : "the wheel load must be positive";
-    case CLI_COL_Z:
+    case DRAWBAR_COL_Z:
         return x >= 0 ? NULL : "a sinkage cannot be negative";
     default:
         return NULL;
@@ -145,15 +145,15 @@ static const char *range_error(int c, double x)
 }
 
 /* 1 when the column must have a value at every row. */
-static int required(const cli_testdata *d, int c)
+static int required(const drawbar_testdata *d, int c)
 {
-    if (d->kind == CLI_DATA_TRACTOR)
-        return c == CLI_COL_F_DP || c == CLI_COL_F_DP_OVER_W || c == CLI_COL_ETA_T
-            || c == CLI_COL_V || c == CLI_COL_M_E || c == CLI_COL_OMEGA_E;
-    return c == CLI_COL_W || c == CLI_COL_S;
+    if (d->kind == DRAWBAR_DATA_TRACTOR)
+        return c == DRAWBAR_COL_F_DP || c == DRAWBAR_COL_F_DP_OVER_W || c == DRAWBAR_COL_ETA_T
+            || c == DRAWBAR_COL_V || c == DRAWBAR_COL_M_E || c == DRAWBAR_COL_OMEGA_E;
+    return c == DRAWBAR_COL_W || c == DRAWBAR_COL_S;
 }
 
-int cli_testdata_test_index(const cli_testdata *d, const char *id)
+int drawbar_testdata_test_index(const drawbar_testdata *d, const char *id)
 {
     for (int i = 0; i < d->ntests; i++)
         if (strcmp(d->tests[i], id) == 0)
@@ -161,7 +161,7 @@ int cli_testdata_test_index(const cli_testdata *d, const char *id)
     return -1;
 }
 
-void cli_testdata_free(cli_testdata *d)
+void drawbar_testdata_free(drawbar_testdata *d)
 {
     if (!d)
         return;
@@ -171,7 +171,7 @@ void cli_testdata_free(cli_testdata *d)
 }
 
 /* Check the header: names, duplicates, kind, required columns. */
-static int header(cli_testdata *d, line_fields *lf, int *map, int *test_col,
+static int header(drawbar_testdata *d, line_fields *lf, int *map, int *test_col,
                   int hl, char *err, size_t len)
 {
     char p[1100];
@@ -206,7 +206,7 @@ static int header(cli_testdata *d, line_fields *lf, int *map, int *test_col,
                         p, i + 1, name, valid_columns(d->kind));
         if (col_kind[c] != d->kind)
             return errf(err, len, "%s: column %s: %s", p, name,
-                        d->kind == CLI_DATA_TRACTOR
+                        d->kind == DRAWBAR_DATA_TRACTOR
                             ? "is a single-wheel column: for single-wheel data "
                               "give --radius and --width"
                             : "is a tractor-test column: single-wheel data "
@@ -214,50 +214,50 @@ static int header(cli_testdata *d, line_fields *lf, int *map, int *test_col,
         map[i] = c;
         d->has[c] = 1;
     }
-    if (d->kind == CLI_DATA_TRACTOR) {
-        if (d->has[CLI_COL_F_DP] && d->has[CLI_COL_F_DP_OVER_W])
+    if (d->kind == DRAWBAR_DATA_TRACTOR) {
+        if (d->has[DRAWBAR_COL_F_DP] && d->has[DRAWBAR_COL_F_DP_OVER_W])
             return errf(err, len, "%s: columns F_DP and F_DP_over_W: give "
                         "one of them, not both", p);
-        if (!d->has[CLI_COL_F_DP] && !d->has[CLI_COL_F_DP_OVER_W])
+        if (!d->has[DRAWBAR_COL_F_DP] && !d->has[DRAWBAR_COL_F_DP_OVER_W])
             return errf(err, len, "%s: missing column F_DP (drawbar pull, N) "
                         "or F_DP_over_W", p);
-        int raw = d->has[CLI_COL_V] + d->has[CLI_COL_M_E] + d->has[CLI_COL_OMEGA_E];
-        if (d->has[CLI_COL_ETA_T] && raw)
+        int raw = d->has[DRAWBAR_COL_V] + d->has[DRAWBAR_COL_M_E] + d->has[DRAWBAR_COL_OMEGA_E];
+        if (d->has[DRAWBAR_COL_ETA_T] && raw)
             return errf(err, len, "%s: columns eta_T and v/M_e/omega_e: give "
                         "eta_T or the raw channels it is computed from, not both",
                         p);
-        if (!d->has[CLI_COL_ETA_T] && raw == 0)
+        if (!d->has[DRAWBAR_COL_ETA_T] && raw == 0)
             return errf(err, len, "%s: missing column eta_T (or the raw "
                         "channels v, M_e and omega_e)", p);
-        if (!d->has[CLI_COL_ETA_T] && raw < 3)
+        if (!d->has[DRAWBAR_COL_ETA_T] && raw < 3)
             return errf(err, len, "%s: missing column %s: eta_T = F_DP v / "
                         "(M_e omega_e) needs v, M_e and omega_e", p,
-                        !d->has[CLI_COL_V] ? "v" : !d->has[CLI_COL_M_E] ? "M_e"
+                        !d->has[DRAWBAR_COL_V] ? "v" : !d->has[DRAWBAR_COL_M_E] ? "M_e"
                                                                         : "omega_e");
     } else {
-        if (!d->has[CLI_COL_W])
+        if (!d->has[DRAWBAR_COL_W])
             return errf(err, len, "%s: missing column W (vertical load on the "
                         "wheel, N)", p);
-        if (!d->has[CLI_COL_S])
+        if (!d->has[DRAWBAR_COL_S])
             return errf(err, len, "%s: missing column s (slip)", p);
-        if (!d->has[CLI_COL_H] && !d->has[CLI_COL_M] && !d->has[CLI_COL_Z])
+        if (!d->has[DRAWBAR_COL_H] && !d->has[DRAWBAR_COL_M] && !d->has[DRAWBAR_COL_Z])
             return errf(err, len, "%s: missing measured column: give at least "
                         "one of H (N), M (N m), z (m)", p);
     }
     return 0;
 }
 
-static int data_row(cli_testdata *d, line_fields *lf, const int *map,
+static int data_row(drawbar_testdata *d, line_fields *lf, const int *map,
                     int ncols, int line, char *err, size_t len)
 {
     const char *p = d->path;
     if (lf->nfields != ncols)
         return errf(err, len, "%s:%d: the row has %d fields, the header %d", p,
                     line, lf->nfields, ncols);
-    cli_data_row *r = &d->rows[d->n];
+    drawbar_data_row *r = &d->rows[d->n];
     memset(r, 0, sizeof *r);
     r->line = line;
-    for (int c = 0; c < CLI_NCOLS; c++)
+    for (int c = 0; c < DRAWBAR_NCOLS; c++)
         r->v[c] = NAN;
     for (int i = 0; i < ncols; i++) {
         char *text = trim(lf->field[i]);
@@ -265,9 +265,9 @@ static int data_row(cli_testdata *d, line_fields *lf, const int *map,
             if (text[0] == '\0')
                 return errf(err, len, "%s:%d: column test: empty test id", p,
                             line);
-            if (strlen(text) >= CLI_TEST_ID_MAX)
+            if (strlen(text) >= DRAWBAR_TEST_ID_MAX)
                 return errf(err, len, "%s:%d: column test: id longer than %d "
-                            "characters", p, line, CLI_TEST_ID_MAX - 1);
+                            "characters", p, line, DRAWBAR_TEST_ID_MAX - 1);
             for (const char *q = text; *q; q++)
                 if (!isalnum((unsigned char)*q) && *q != '-' && *q != '_'
                     && *q != '.')
@@ -306,8 +306,8 @@ static int data_row(cli_testdata *d, line_fields *lf, const int *map,
         r->v[c] = x;
     }
     if (d->has_test) {
-        if (cli_testdata_test_index(d, r->test) < 0) {
-            char(*t)[CLI_TEST_ID_MAX] =
+        if (drawbar_testdata_test_index(d, r->test) < 0) {
+            char(*t)[DRAWBAR_TEST_ID_MAX] =
                 realloc(d->tests, (size_t)(d->ntests + 1) * sizeof *t);
             if (!t)
                 return errf(err, len, "out of memory");
@@ -319,12 +319,10 @@ static int data_row(cli_testdata *d, line_fields *lf, const int *map,
     return 0;
 }
 
-int cli_testdata_read(const char *path, int kind, cli_testdata *d, char *err,
-                      size_t errlen)
+/* The file into a malloc'ed, NUL-terminated buffer. */
+static int slurp(const char *path, char **out, size_t *len, char *err,
+                 size_t errlen)
 {
-    memset(d, 0, sizeof *d);
-    d->kind = kind;
-    snprintf(d->path, sizeof d->path, "%s", path);
     FILE *f = fopen(path, "rb");
     if (!f)
         return errf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
@@ -363,26 +361,35 @@ int cli_testdata_read(const char *path, int kind, cli_testdata *d, char *err,
     }
     if (toobig || n > MAX_FILE) {
         free(buf);
-        return errf(err, errlen, "%s: larger than %u MB", path, MAX_FILE >> 20);
+        return errf(err, errlen, "%s: larger than %u MB", path,
+                    (unsigned)(MAX_FILE >> 20));
     }
     buf[n] = '\0';
-    if (memchr(buf, '\0', n)) {
-        free(buf);
+    *out = buf;
+    *len = n;
+    return 0;
+}
+
+/* Parse buf (n bytes, NUL-terminated, modified in place). */
+static int read_text(char *buf, size_t n, const char *path, int kind,
+                     drawbar_testdata *d, char *err, size_t errlen)
+{
+    memset(d, 0, sizeof *d);
+    d->kind = kind;
+    snprintf(d->path, sizeof d->path, "%s", path);
+    if (memchr(buf, '\0', n))
         return errf(err, errlen, "%s: holds a NUL byte: not a text CSV file",
                     path);
-    }
     size_t lines = 1;
     for (size_t i = 0; i < n; i++)
         lines += buf[i] == '\n';
     d->rows = calloc(lines, sizeof *d->rows);
     if (!d->rows) {
-        free(buf);
         return errf(err, errlen, "out of memory");
     }
     struct csv_parser parser;
     if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI | CSV_APPEND_NULL) != 0) {
-        free(buf);
-        cli_testdata_free(d);
+        drawbar_testdata_free(d);
         return errf(err, errlen, "out of memory");
     }
     int map[MAX_FIELDS], ncols = 0, test_col = -1, have_header = 0, rc = 0;
@@ -434,15 +441,93 @@ int cli_testdata_read(const char *path, int kind, cli_testdata *d, char *err,
     (void)test_col;
     fields_clear(&lf);
     csv_free(&parser);
-    free(buf);
     if (rc == 0 && !have_header)
         rc = errf(err, errlen, "%s: empty file: need a header row such as %s",
-                  path, kind == CLI_DATA_TRACTOR ? "F_DP,eta_T" : "W,s,H,M,z");
+                  path, kind == DRAWBAR_DATA_TRACTOR ? "F_DP,eta_T" : "W,s,H,M,z");
     if (rc == 0 && d->n == 0)
         rc = errf(err, errlen, "%s: no data rows after the header", path);
     if (rc != 0) {
-        cli_testdata_free(d);
+        drawbar_testdata_free(d);
         return -1;
     }
     return 0;
+}
+
+/* The message "PATH:LINE: column KEY: what" into err, with its parts. */
+static int fill_error(drawbar_error *err, const char *path, const char *msg)
+{
+    const char *m = msg;
+    int line = 0;
+    char key[DRAWBAR_ERROR_KEY_MAX] = "";
+    size_t pl = strlen(path);
+    int has_file = strncmp(m, path, pl) == 0 && m[pl] == ':';
+    if (has_file) {
+        m += pl + 1;
+        char *end;
+        long l = strtol(m, &end, 10);
+        if (end != m && *end == ':' && l > 0 && l < 1000000000) {
+            line = (int)l;
+            m = end + 1;
+        }
+        while (*m == ' ')
+            m++;
+    }
+    if (!strncmp(m, "column ", 7)) {
+        size_t k = strcspn(m + 7, ":");
+        if (k < sizeof key) {
+            memcpy(key, m + 7, k);
+            key[k] = '\0';
+        }
+    }
+    dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "%s", msg);
+    if (err) {
+        if (!strcmp(msg, "out of memory"))
+            err->status = DRAWBAR_ENOMEM;
+        dbi_copy_text(err->file, sizeof err->file, has_file ? path : "");
+        err->line = line;
+        dbi_copy_text(err->key, sizeof err->key, key);
+    }
+    return err ? err->status : DRAWBAR_EINVAL;
+}
+
+int drawbar_testdata_read_buffer(const char *buf, size_t len, const char *name,
+                                 int kind, drawbar_testdata *d,
+                                 drawbar_error *err)
+{
+    char msg[1024];
+    if (!name)
+        name = "(memory)";
+    if (!d)
+        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
+                             "no test data to fill");
+    if (len > MAX_FILE)
+        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
+                             "larger than %u MB", (unsigned)(MAX_FILE >> 20));
+    char *copy = malloc(len + 1);
+    if (!copy)
+        return dbi_error_set(err, DRAWBAR_ENOMEM, name, 0, NULL, NULL,
+                             "out of memory");
+    if (len)
+        memcpy(copy, buf, len);
+    copy[len] = '\0';
+    int rc = read_text(copy, len, name, kind, d, msg, sizeof msg);
+    free(copy);
+    return rc == 0 ? DRAWBAR_OK : fill_error(err, name, msg);
+}
+
+int drawbar_testdata_read_path(const char *path, int kind, drawbar_testdata *d,
+                               drawbar_error *err)
+{
+    char msg[1024];
+    char *buf = NULL;
+    size_t n = 0;
+    if (!path || !d)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "no test data file");
+    memset(d, 0, sizeof *d);
+    if (slurp(path, &buf, &n, msg, sizeof msg) != 0)
+        return fill_error(err, path, msg);
+    int rc = read_text(buf, n, path, kind, d, msg, sizeof msg);
+    free(buf);
+    return rc == 0 ? DRAWBAR_OK : fill_error(err, path, msg);
 }

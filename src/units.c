@@ -1,5 +1,6 @@
 /*
- * units.c -- quantities with units at the edges of drawbar: "27.5kN",
+ * units.c -- quantities with units at the edges of drawbar (input files,
+ * command-line flags, form fields): "27.5kN",
  * "600 mm", "44%", "30 deg" to SI values.
  *
  * The number must be a plain decimal ([+-]digits[.digits][e[+-]digits]);
@@ -15,7 +16,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "units.h"
+#include "drawbar_io.h"
+#include "io_internal.h"
 
 #define PI_ 3.14159265358979323846
 
@@ -90,7 +92,7 @@ static const dimension_def *find_dimension(const char *dimension)
     return NULL;
 }
 
-const char *cli_units_for(const char *dimension)
+const char *drawbar_units_for(const char *dimension)
 {
     const dimension_def *d = find_dimension(dimension);
     return d ? d->list : "";
@@ -147,7 +149,7 @@ static const char *quote(const char *s, char *buf, size_t len)
     return buf;
 }
 
-int cli_parse_quantity(const char *text, const char *dimension, double *si,
+int dbi_quantity_parse(const char *text, const char *dimension, double *si,
                        char *err, size_t errlen)
 {
     char q[48];
@@ -252,4 +254,61 @@ int cli_parse_quantity(const char *text, const char *dimension, double *si,
         snprintf(err, errlen, "unknown unit '%s' (allowed for %s: %s)",
                  quote(u, q, sizeof q), d->noun, d->list);
     return -1;
+}
+
+int drawbar_quantity_parse(const char *text, const char *dimension, double *si,
+                           drawbar_error *err)
+{
+    char msg[512];
+    double v;
+    if (si == NULL)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "no place for the value");
+    if (dbi_quantity_parse(text, dimension, &v, msg, sizeof msg) != 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, text, "%s",
+                             msg);
+    *si = v;
+    return DRAWBAR_OK;
+}
+
+/* "0.3W", "0.3 W", "0.3*W": a fraction of the weight; else a force. */
+int drawbar_pull_parse(const char *text, double W, double *F,
+                       drawbar_error *err)
+{
+    char msg[512];
+    if (text == NULL || F == NULL)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "missing value (expected a force: %s, or a "
+                             "fraction of the weight such as 0.3W)",
+                             drawbar_units_for("force"));
+    size_t len = strlen(text);
+    while (len > 0 && isspace((unsigned char)text[len - 1]))
+        len--;
+    if (len > 1 && text[len - 1] == 'W') {
+        char buf[128];
+        size_t m = len - 1;
+        while (m > 0 && (isspace((unsigned char)text[m - 1]) || text[m - 1] == '*'))
+            m--;
+        if (m > 0 && m < sizeof buf) {
+            memcpy(buf, text, m);
+            buf[m] = '\0';
+            /* the same number syntax as everywhere (no hex, NaN, Inf), and
+             * a product that stays finite ("2e307W" would overflow) */
+            double x;
+            if (dbi_quantity_parse(buf, "none", &x, NULL, 0) == 0 &&
+                isfinite(x * W)) {
+                *F = x * W;
+                return DRAWBAR_OK;
+            }
+        }
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, text,
+                             "'%s' is not a fraction of the weight such as 0.3W",
+                             text);
+    }
+    double v;
+    if (dbi_quantity_parse(text, "force", &v, msg, sizeof msg) != 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, text, "%s",
+                             msg);
+    *F = v;
+    return DRAWBAR_OK;
 }

@@ -1,0 +1,142 @@
+/*
+ * io_ballast.c -- the [ballast] section of a tractor file (the defaults of
+ * `drawbar ballast`) and tyre load/inflation tables (see drawbar_io.h).
+ */
+#include <string.h>
+
+#include "io_internal.h"
+
+/* Parse "PRESSURE:LOAD, ..." into *tb; -1 with a message on failure. */
+static int tyre_table(const char *text, drawbar_tyre_load_table *tb,
+                            char *err, size_t errlen)
+{
+    memset(tb, 0, sizeof *tb);
+    const char *p = text;
+    for (;;) {
+        const char *comma = strchr(p, ',');
+        size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        char row[128], e[256];
+        if (len >= sizeof row) {
+            snprintf(err, errlen, "a row is too long");
+            return -1;
+        }
+        memcpy(row, p, len);
+        row[len] = '\0';
+        char *colon = strchr(row, ':');
+        if (!colon) {
+            snprintf(err, errlen, "'%.100s' is not PRESSURE:LOAD (e.g. "
+                     "1.2bar:3900kg)", row);
+            return -1;
+        }
+        *colon = '\0';
+        if (tb->npoints >= DRAWBAR_TYRE_TABLE_MAX) {
+            snprintf(err, errlen, "more than %d rows", DRAWBAR_TYRE_TABLE_MAX);
+            return -1;
+        }
+        double pr, ld;
+        if (dbi_quantity_parse(row, "pressure", &pr, e, sizeof e) != 0) {
+            snprintf(err, errlen, "pressure '%.60s': %.150s", row, e);
+            return -1;
+        }
+        if (dbi_quantity_parse(colon + 1, "mass", &ld, e, sizeof e) == 0)
+            ld *= DRAWBAR_G;
+        else if (dbi_quantity_parse(colon + 1, "force", &ld, e, sizeof e)
+                 != 0) {
+            snprintf(err, errlen, "load '%.60s': not a mass (kg, t) or a force "
+                     "(N, kN)", colon + 1);
+            return -1;
+        }
+        if (!(pr > 0.0) || !(ld > 0.0)) {
+            snprintf(err, errlen, "'%.60s:%.60s': pressure and load must be "
+                     "positive", row, colon + 1);
+            return -1;
+        }
+        int i = tb->npoints;
+        if (i > 0 && !(pr > tb->pressure[i - 1] && ld >= tb->load[i - 1])) {
+            snprintf(err, errlen, "'%.60s:%.60s': the pressures must increase and "
+                     "the loads must not fall from row to row", row,
+                     colon + 1);
+            return -1;
+        }
+        tb->pressure[i] = pr;
+        tb->load[i] = ld;
+        tb->npoints++;
+        if (!comma)
+            break;
+        p = comma + 1;
+    }
+    if (tb->npoints < 2) {
+        snprintf(err, errlen, "give at least two PRESSURE:LOAD rows");
+        return -1;
+    }
+    return 0;
+}
+
+int drawbar_tyre_table_parse(const char *text, drawbar_tyre_load_table *table,
+                             drawbar_error *err)
+{
+    char msg[512];
+    drawbar_tyre_load_table tb;
+    if (!text || !table)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "missing table: give PRESSURE:LOAD rows");
+    if (tyre_table(text, &tb, msg, sizeof msg) != 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, text, "%s",
+                             msg);
+    *table = tb;
+    return DRAWBAR_OK;
+}
+
+/* The keys of [ballast]: dimension, or NULL for a tyre table. */
+static const struct {
+    const char *key, *dimension;
+} ballast_keys[] = {
+    {"front_carrier", "length"}, {"rear_ballast", "length"},
+    {"max_mass", "mass"},        {"min_front_share", "ratio"},
+    {"tyre_table_front", NULL},  {"tyre_table_rear", NULL},
+};
+
+/* Errors name the file and the section as `drawbar ballast` always did:
+ * "t.ini: [ballast]: KEY: what is wrong"; the line is in err->line. */
+static int ballast_error(drawbar_error *err, const char *file, int line,
+                         const char *key, const char *value, const char *msg)
+{
+    dbi_error_set(err, DRAWBAR_EINVAL, file, 0, NULL, value,
+                  "[ballast]: %s: %.250s", key, msg);
+    if (err) {
+        err->line = line;
+        dbi_copy_text(err->key, sizeof err->key, key);
+    }
+    return DRAWBAR_EINVAL;
+}
+
+int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
+                    const char *key, const char *value, int line,
+                    drawbar_error *err)
+{
+    int k = -1;
+    for (int i = 0; i < 6; i++)
+        if (!strcmp(key, ballast_keys[i].key))
+            k = i;
+    if (k < 0)
+        return ballast_error(err, file, line, key, value,
+                             "unknown key (allowed: front_carrier, "
+                             "rear_ballast, max_mass, min_front_share, "
+                             "tyre_table_front, tyre_table_rear)");
+    int *have[6] = {&b->has_front_carrier, &b->has_rear_ballast,
+                    &b->has_max_mass, &b->has_min_front_share,
+                    &b->has_tyre_table[0], &b->has_tyre_table[1]};
+    double *slot[4] = {&b->front_carrier, &b->rear_ballast, &b->max_mass,
+                       &b->min_front_share};
+    if (*have[k])
+        return ballast_error(err, file, line, key, value,
+                             "duplicated key: give each key once");
+    char msg[512];
+    int bad = k >= 4 ? tyre_table(value, &b->tyre_table[k - 4], msg, sizeof msg)
+                     : dbi_quantity_parse(value, ballast_keys[k].dimension,
+                                          slot[k], msg, sizeof msg);
+    if (bad)
+        return ballast_error(err, file, line, key, value, msg);
+    *have[k] = 1;
+    return DRAWBAR_OK;
+}

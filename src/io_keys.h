@@ -1,0 +1,80 @@
+/*
+ * io_keys.h -- the state of one tractor or soil file being read: the
+ * parameter-table keys of [tractor], [front_tyres], [rear_tyres], [soil]
+ * (io_keys.c), finished by io_tractor.c and io_soil.c.  Private.
+ */
+#ifndef DRAWBAR_IO_KEYS_H
+#define DRAWBAR_IO_KEYS_H
+
+#include "io_internal.h"
+
+enum dbi_file_kind { DBI_KIND_TRACTOR, DBI_KIND_SOIL };
+enum dbi_section {
+    DBI_SEC_NONE = -1, DBI_SEC_TRACTOR, DBI_SEC_FRONT, DBI_SEC_REAR,
+    DBI_SEC_SOIL, DBI_SEC_BALLAST, DBI_N_SECTIONS,
+    DBI_SEC_ENGINE = 100 /* [engine], [gearbox], [fuel]: dbi_engine_raw */
+};
+
+#define DBI_MAX_KEYS 48
+#define DBI_N_TYRE_KEYS 7
+
+typedef struct {
+    const char *file;  /* name for messages */
+    int kind;          /* enum dbi_file_kind */
+    int section;       /* enum dbi_section of the current section */
+    int section_line[DBI_N_SECTIONS];
+    const drawbar_param *table; /* tractor or soil parameters */
+    size_t ntable;
+    double value[DBI_MAX_KEYS];
+    int line[DBI_MAX_KEYS];
+    /* designation of [front_tyres] (0) and [rear_tyres] (1): section
+     * width (m), aspect ratio (-), rim diameter (m), line */
+    double des_width[2], des_aspect[2], des_rim[2];
+    int des_line[2];
+    int wheel_model, wheel_model_line; /* [tractor] wheel_model */
+    int drive, drive_line;             /* [tractor] drive */
+    dbi_engine_raw *engine;            /* tractor files: engine sections */
+    drawbar_ballast_file ballast;      /* tractor files: [ballast] */
+    int ballast_line[8];               /* lines of its keys */
+    int nlines;
+} dbi_keys;
+
+/* The keys of a tyre section: "r" -> r_f, r_r etc. */
+extern const struct dbi_tyre_key {
+    const char *key, *front, *rear;
+} dbi_tyre_keys[DBI_N_TYRE_KEYS];
+
+/* The section names by enum dbi_section. */
+extern const char *const dbi_section_names[DBI_N_SECTIONS];
+
+/* Set up c for a file of kind (the engine reader is allocated for a
+ * tractor file); free with dbi_keys_done. */
+int dbi_keys_init(dbi_keys *c, const char *file, int kind, drawbar_error *err);
+void dbi_keys_done(dbi_keys *c);
+
+/* Scan text (len bytes) into c. */
+int dbi_keys_scan(dbi_keys *c, const char *text, size_t len,
+                  drawbar_error *err);
+
+int dbi_keys_index(const dbi_keys *c, const char *name);
+
+/* "[tractor], [front_tyres], ..." for messages. */
+const char *dbi_keys_allowed(const dbi_keys *c);
+
+/* The name a parameter is written under in a file ("r" for r_f). */
+const char *dbi_file_key(const char *param);
+
+/* Groups of keys that give the same value (W|mass, ...): only one of each. */
+int dbi_group_of(const char *name);
+extern const char *const dbi_tractor_groups[4][5];
+
+/* "gives r_f = 6, out of range: allowed (0, 5] m" for an alias or derived
+ * key whose own value was in range but whose result was not. */
+void dbi_derived_message(const drawbar_tractor *t, const char *name,
+                         double value, char *msg, size_t msglen);
+
+/* Read a whole input (path, FILE * or buffer) into c: the common front of
+ * the tractor and soil readers. */
+int dbi_keys_read_file(dbi_keys *c, FILE *f, drawbar_error *err);
+
+#endif

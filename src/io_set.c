@@ -1,0 +1,189 @@
+/*
+ * io_set.c -- one KEY=VALUE override (the CLI's --set) of a tractor and its
+ * soils (see drawbar_io.h).  Errors name the file "--set".
+ */
+#include <ctype.h>
+#include <string.h>
+
+#include "io_keys.h"
+
+#define SET "--set"
+
+static void trim_copy(const char *s, size_t len, char *out, size_t outlen)
+{
+    while (len > 0 && isspace((unsigned char)*s)) {
+        s++;
+        len--;
+    }
+    while (len > 0 && isspace((unsigned char)s[len - 1]))
+        len--;
+    if (len >= outlen)
+        len = outlen - 1;
+    memcpy(out, s, len);
+    out[len] = '\0';
+}
+
+/* A failed whole-object check, without repeating KEY when msg already
+ * starts with the field name ("h: ..."). */
+static int check_error(drawbar_error *err, const char *key, const char *value,
+                       const char *msg)
+{
+    const char *dot = strchr(key, '.');
+    const char *field = dot ? dot + 1 : key;
+    size_t fl = strlen(field);
+    if (!strncmp(msg, field, fl) && msg[fl] == ':') {
+        dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, NULL, value, "%.*s%s",
+                      (int)(field - key), key, msg);
+        if (err)
+            dbi_copy_text(err->key, sizeof err->key, key);
+        return DRAWBAR_EINVAL;
+    }
+    return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s", msg);
+}
+
+static int set_soil_key(const char *key, const drawbar_param *p,
+                        const char *value, drawbar_soil *soil,
+                        drawbar_error *err)
+{
+    char msg[512];
+    double v;
+    if (dbi_param_value(p, value, &v, msg, sizeof msg) != 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
+                             msg);
+    drawbar_soil trial = *soil;
+    drawbar_soil_set(&trial, p->name, v);
+    if (drawbar_soil_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
+        return check_error(err, key, value, msg);
+    *soil = trial;
+    return DRAWBAR_OK;
+}
+
+static int unknown_soil_key(const char *key, const char *skey,
+                            const drawbar_param *sp, size_t ns,
+                            drawbar_error *err)
+{
+    const char *names[DBI_MAX_KEYS];
+    size_t n = 0;
+    for (; n < ns && n < DBI_MAX_KEYS; n++)
+        names[n] = sp[n].name;
+    char list[256];
+    dbi_join(names, n, list, sizeof list);
+    const char *near = dbi_nearest(skey, names, n);
+    if (near)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, NULL,
+                             "unknown soil key (did you mean '%.*s%s'?): "
+                             "allowed %s", (int)(skey - key), key, near, list);
+    return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, NULL,
+                         "unknown soil key: allowed %s", list);
+}
+
+static int unknown_key(const char *key, drawbar_error *err)
+{
+    size_t nt, ns;
+    const drawbar_param *tp = drawbar_tractor_params(&nt);
+    const drawbar_param *sp = drawbar_soil_params(&ns);
+    const char *names[2 * DBI_MAX_KEYS];
+    size_t n = 0;
+    for (size_t i = 0; i < nt && n < DBI_MAX_KEYS; i++)
+        names[n++] = tp[i].name;
+    char tlist[512];
+    dbi_join(names, n, tlist, sizeof tlist);
+    for (size_t i = 0; i < ns && n < 2 * DBI_MAX_KEYS; i++)
+        names[n++] = sp[i].name;
+    const char *near = dbi_nearest(key, names, n);
+    if (near)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, NULL,
+                             "unknown key (did you mean '%s'?): allowed "
+                             "tractor keys %s, soil keys (both axles, or "
+                             "front.KEY / rear.KEY)", near, tlist);
+    return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, NULL,
+                         "unknown key: allowed tractor keys %s, soil keys "
+                         "(both axles, or front.KEY / rear.KEY)", tlist);
+}
+
+static int set_tractor_key(const char *key, const drawbar_param *p,
+                           const char *value, drawbar_tractor *t,
+                           drawbar_error *err)
+{
+    char msg[512];
+    double v;
+    if (dbi_param_value(p, value, &v, msg, sizeof msg) != 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
+                             msg);
+    drawbar_tractor trial = *t;
+    if (drawbar_tractor_set(&trial, key, v) != DRAWBAR_OK) {
+        dbi_derived_message(t, key, v, msg, sizeof msg);
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
+                             msg);
+    }
+    if (drawbar_tractor_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
+        return check_error(err, key, value, msg);
+    *t = trial;
+    return DRAWBAR_OK;
+}
+
+static int set_drive(const char *value, drawbar_tractor *t, drawbar_error *err)
+{
+    int d = drawbar_drive_index(value);
+    if (d < 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, "drive", value,
+                             "'%s' is not a drive mode: allowed mfwd, 2wd",
+                             value);
+    t->drive = d;
+    return DRAWBAR_OK;
+}
+
+int drawbar_apply_set(const char *assignment, drawbar_tractor *t,
+                      drawbar_soil *front, drawbar_soil *rear,
+                      drawbar_error *err)
+{
+    if (!assignment || !t || !front || !rear)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, NULL, NULL,
+                             "missing KEY=VALUE");
+    const char *eq = strchr(assignment, '=');
+    if (!eq)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, NULL, assignment,
+                             "'%.60s': expected KEY=VALUE, e.g. --set K_M=0.6 "
+                             "or --set front.c=1kPa", assignment);
+    char key[64], value[256];
+    trim_copy(assignment, (size_t)(eq - assignment), key, sizeof key);
+    trim_copy(eq + 1, strlen(eq + 1), value, sizeof value);
+    if (!*key)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, NULL, assignment,
+                             "'%.60s': missing KEY before '='", assignment);
+    if (!strcmp(key, "drive"))
+        return set_drive(value, t, err);
+    size_t nt, ns;
+    const drawbar_param *tp = drawbar_tractor_params(&nt);
+    const drawbar_param *sp = drawbar_soil_params(&ns);
+    /* front.KEY / rear.KEY: one axle's soil. */
+    drawbar_soil *only = NULL;
+    const char *skey = key;
+    if (!strncmp(key, "front.", 6)) {
+        only = front;
+        skey = key + 6;
+    } else if (!strncmp(key, "rear.", 5)) {
+        only = rear;
+        skey = key + 5;
+    }
+    const drawbar_param *p = dbi_find_param(sp, ns, skey);
+    if (only || (p && !dbi_find_param(tp, nt, key))) {
+        if (!p)
+            return unknown_soil_key(key, skey, sp, ns, err);
+        if (only)
+            return set_soil_key(key, p, value, only, err);
+        drawbar_soil f2 = *front, r2 = *rear;
+        int st = set_soil_key(key, p, value, &f2, err);
+        if (st == DRAWBAR_OK)
+            st = set_soil_key(key, p, value, &r2, err);
+        if (st != DRAWBAR_OK)
+            return st;
+        *front = f2;
+        *rear = r2;
+        return DRAWBAR_OK;
+    }
+    p = dbi_find_param(tp, nt, key);
+    if (!p)
+        return unknown_key(key, err);
+    return set_tractor_key(key, p, value, t, err);
+}

@@ -1,0 +1,283 @@
+/*
+ * io_tractor.c -- reading tractor files (see drawbar_io.h): what io_keys.c
+ * collected is checked for completeness, the defaults are applied
+ * (tau_tr = 100, tyre geometry from a designation), derived keys are
+ * applied after the primary ones, and the engine and ballast sections are
+ * finished.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "io_keys.h"
+
+void drawbar_tractor_file_init(drawbar_tractor_file *tf)
+{
+    if (!tf)
+        return;
+    memset(tf, 0, sizeof *tf);
+    tf->tractor.tau_tr = 100.0; /* an assumption: see drawbar_io.h */
+    drawbar_engine_init(&tf->engine);
+}
+
+int drawbar_drive_index(const char *name)
+{
+    if (!name)
+        return -1;
+    if (strcmp(name, "mfwd") == 0 || strcmp(name, "MFWD") == 0)
+        return DRAWBAR_DRIVE_MFWD;
+    if (strcmp(name, "2wd") == 0 || strcmp(name, "2WD") == 0)
+        return DRAWBAR_DRIVE_2WD;
+    return -1;
+}
+
+const char *drawbar_drive_name(int drive)
+{
+    return drive == DRAWBAR_DRIVE_MFWD ? "mfwd"
+           : drive == DRAWBAR_DRIVE_2WD ? "2wd" : NULL;
+}
+
+/* Line of the key that gave tractor field name (for check messages). */
+static int field_line(const dbi_keys *c, const char *field)
+{
+    int i = dbi_keys_index(c, field);
+    if (i >= 0 && c->line[i])
+        return c->line[i];
+    for (int g = dbi_group_of(field), k = 0; g >= 0 && dbi_tractor_groups[g][k];
+         k++) {
+        int j = dbi_keys_index(c, dbi_tractor_groups[g][k]);
+        if (j >= 0 && c->line[j])
+            return c->line[j];
+    }
+    return 0;
+}
+
+/* A designation gives the width b (when not given), the overall diameter
+ * d = rim + 2 aspect width and the section height h_s = aspect width. */
+static void apply_designations(dbi_keys *c)
+{
+    for (int axle = 0; axle < 2; axle++) {
+        if (!c->des_line[axle])
+            continue;
+        double w = c->des_width[axle], a = c->des_aspect[axle];
+        const char *names[3] = {axle ? "b_r" : "b_f", axle ? "d_r" : "d_f",
+                                axle ? "h_s_r" : "h_s_f"};
+        double vals[3] = {w, c->des_rim[axle] + 2.0 * a * w, a * w};
+        for (int k = 0; k < 3; k++) {
+            int j = dbi_keys_index(c, names[k]);
+            if (j >= 0 && !c->line[j]) {
+                c->value[j] = vals[k];
+                c->line[j] = c->des_line[axle];
+            }
+        }
+    }
+}
+
+static const struct {
+    const char *keys[5];
+    int section;
+    const char *what;
+} required[] = {
+    {{"W", "mass", NULL}, DBI_SEC_TRACTOR, "W (weight, N) or mass (kg)"},
+    {{"B", NULL}, DBI_SEC_TRACTOR, "B (wheelbase, m)"},
+    {{"K_M", "front_axle_share", "l1", "l2", NULL}, DBI_SEC_TRACTOR,
+     "K_M (rear share of the weight), front_axle_share, l1 or l2"},
+    {{"h", NULL}, DBI_SEC_TRACTOR, "h (drawbar height, m)"},
+    {{"L", "lead", "tau_d", NULL}, DBI_SEC_TRACTOR,
+     "L (front wheel lead, e.g. 6.59 %), lead or tau_d"},
+    {{"eta_tr", NULL}, DBI_SEC_TRACTOR, "eta_tr (transmission efficiency)"},
+    {{"r_f", "K_W", NULL}, DBI_SEC_FRONT,
+     "r (rolling radius, m), or K_W in [tractor]"},
+    {{"b_f", NULL}, DBI_SEC_FRONT, "b (contact width of one tyre, m)"},
+    {{"r_r", NULL}, DBI_SEC_REAR, "r (rolling radius, m)"},
+    {{"b_r", NULL}, DBI_SEC_REAR, "b (contact width of one tyre, m)"},
+};
+
+static int check_complete(const dbi_keys *c, drawbar_error *err)
+{
+    static const int needed[] = {DBI_SEC_TRACTOR, DBI_SEC_FRONT, DBI_SEC_REAR};
+    for (size_t i = 0; i < 3; i++)
+        if (!c->section_line[needed[i]])
+            return dbi_error_set(err, DRAWBAR_EINVAL, c->file, c->nlines, NULL,
+                                 NULL, "[%s]: missing section: a tractor "
+                                 "file needs [tractor], [front_tyres] and "
+                                 "[rear_tyres]",
+                                 dbi_section_names[needed[i]]);
+    for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
+        int found = 0;
+        for (size_t k = 0; required[i].keys[k]; k++) {
+            int j = dbi_keys_index(c, required[i].keys[k]);
+            if (j >= 0 && c->line[j])
+                found = 1;
+        }
+        if (!found) {
+            int s = required[i].section;
+            return dbi_error_set(err, DRAWBAR_EINVAL, c->file,
+                                 c->section_line[s],
+                                 dbi_file_key(required[i].keys[0]), NULL,
+                                 "missing in [%s]: give %s",
+                                 dbi_section_names[s], required[i].what);
+        }
+    }
+    return DRAWBAR_OK;
+}
+
+/* Primaries and aliases first (table order), derived values after. */
+static int apply_keys(const dbi_keys *c, drawbar_tractor *t, drawbar_error *err)
+{
+    for (int pass = 0; pass < 2; pass++) {
+        for (size_t i = 0; i < c->ntable; i++) {
+            const drawbar_param *p = &c->table[i];
+            if (!c->line[i] || (p->kind == DRAWBAR_PARAM_DERIVED) != pass)
+                continue;
+            if (drawbar_tractor_set(t, p->name, c->value[i]) == DRAWBAR_OK)
+                continue;
+            /* only aliases and derived keys can fail here: say what they
+             * would have produced */
+            char msg[256];
+            dbi_derived_message(t, p->name, c->value[i], msg, sizeof msg);
+            return dbi_error_set(err, DRAWBAR_EINVAL, c->file, c->line[i],
+                                 dbi_file_key(p->name), NULL, "%s", msg);
+        }
+    }
+    return DRAWBAR_OK;
+}
+
+/* drawbar_tractor_check, its message placed at the line of the key. */
+static int check_tractor(const dbi_keys *c, const drawbar_tractor *t,
+                         drawbar_error *err)
+{
+    char msg[512];
+    if (drawbar_tractor_check(t, msg, sizeof msg) == DRAWBAR_OK)
+        return DRAWBAR_OK;
+    char field[32] = "";
+    size_t k = strcspn(msg, ":");
+    if (k < sizeof field) {
+        memcpy(field, msg, k);
+        field[k] = '\0';
+    }
+    int line = field_line(c, field);
+    return dbi_error_set(err, DRAWBAR_EINVAL, c->file, line, NULL, NULL, "%s",
+                         msg);
+}
+
+static int finish_tractor(dbi_keys *c, drawbar_tractor_file *out,
+                          drawbar_error *err)
+{
+    int st = check_complete(c, err);
+    if (st != DRAWBAR_OK)
+        return st;
+    apply_designations(c);
+    drawbar_tractor_file tf;
+    drawbar_tractor_file_init(&tf);
+    if ((st = apply_keys(c, &tf.tractor, err)) != DRAWBAR_OK)
+        return st;
+    tf.tractor.wheel_model = c->wheel_model;
+    tf.tractor.drive = c->drive;
+    if ((st = check_tractor(c, &tf.tractor, err)) != DRAWBAR_OK)
+        return st;
+    if (dbi_engine_raw_any(c->engine)) {
+        st = dbi_engine_raw_finish(c->engine, &tf.tractor, &tf.engine,
+                                   &tf.gearbox, err);
+        if (st != DRAWBAR_OK)
+            return st;
+        tf.has_engine = 1;
+    }
+    tf.has_ballast = c->section_line[DBI_SEC_BALLAST] != 0;
+    tf.ballast = c->ballast;
+    *out = tf;
+    return DRAWBAR_OK;
+}
+
+/* Read from f (or from buf when f is NULL). */
+static int read_tractor(FILE *f, const char *buf, size_t len, const char *name,
+                        drawbar_tractor_file *tf, drawbar_error *err)
+{
+    if (!tf)
+        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
+                             "no tractor to fill");
+    dbi_keys *c = malloc(sizeof *c);
+    if (!c)
+        return dbi_error_set(err, DRAWBAR_ENOMEM, name, 0, NULL, NULL,
+                             "out of memory");
+    int st = dbi_keys_init(c, name ? name : "(memory)", DBI_KIND_TRACTOR, err);
+    if (st == DRAWBAR_OK)
+        st = f ? dbi_keys_read_file(c, f, err)
+               : dbi_keys_scan(c, buf ? buf : "", buf ? len : 0, err);
+    if (st == DRAWBAR_OK)
+        st = finish_tractor(c, tf, err);
+    dbi_keys_done(c);
+    free(c);
+    return st;
+}
+
+int drawbar_tractor_file_read_file(FILE *f, const char *name,
+                                   drawbar_tractor_file *tf, drawbar_error *err)
+{
+    if (!f)
+        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
+                             "no file to read");
+    return read_tractor(f, NULL, 0, name, tf, err);
+}
+
+int drawbar_tractor_file_read_buffer(const char *buf, size_t len,
+                                     const char *name, drawbar_tractor_file *tf,
+                                     drawbar_error *err)
+{
+    if (len > DRAWBAR_IO_FILE_MAX)
+        return dbi_error_set(err, DRAWBAR_EINVAL, name ? name : "(memory)", 0,
+                             NULL, NULL, "file too large (more than %ld "
+                             "bytes): a tractor file is a few hundred bytes "
+                             "of text", (long)DRAWBAR_IO_FILE_MAX);
+    return read_tractor(NULL, buf, len, name, tf, err);
+}
+
+static int read_path(const char *path, const char *presets, const char *near,
+                     drawbar_tractor_file *tf, drawbar_error *err)
+{
+    FILE *f = dbi_io_open(path, "tractor", presets, near, err);
+    if (!f)
+        return err ? err->status : DRAWBAR_EINVAL;
+    int st = read_tractor(f, NULL, 0, path, tf, err);
+    fclose(f);
+    return st;
+}
+
+int drawbar_tractor_file_read_path(const char *path, drawbar_tractor_file *tf,
+                                   drawbar_error *err)
+{
+    if (!path || !*path)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "tractor: empty file name");
+    return read_path(path, NULL, NULL, tf, err);
+}
+
+int drawbar_tractor_file_load(const char *name_or_path, drawbar_tractor_file *tf,
+                              drawbar_error *err)
+{
+    if (!name_or_path || !*name_or_path)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "tractor: empty name: give a preset name or a "
+                             "file");
+    if (!tf)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "no tractor to fill");
+    drawbar_tractor_file pre;
+    drawbar_tractor_file_init(&pre);
+    if (drawbar_tractor_preset_get(name_or_path, &pre.tractor) == DRAWBAR_OK) {
+        if (drawbar_engine_preset_get(name_or_path, &pre.engine, &pre.gearbox)
+            == DRAWBAR_OK)
+            pre.has_engine = 1;
+        *tf = pre;
+        return DRAWBAR_OK;
+    }
+    size_t count;
+    const drawbar_tractor_preset *p = drawbar_tractor_presets(&count);
+    const char *names[16];
+    size_t n = 0;
+    for (size_t i = 0; i < count && i < 16; i++)
+        names[n++] = p[i].name;
+    char list[512];
+    dbi_join(names, n, list, sizeof list);
+    return read_path(name_or_path, list, dbi_nearest(name_or_path, names, n),
+                     tf, err);
+}
