@@ -240,9 +240,11 @@ int dbi_io_slurp(FILE *f, const char *name, const char *what, char **buf,
             cap *= 2;
         }
         size_t got = fread(b + n, 1, cap - n, f);
+        int nul = got > 0 && memchr(b + n, '\0', got) != NULL;
         n += got;
-        if (got == 0)
-            break;
+        if (got == 0 || nul)
+            break; /* a NUL byte: the reader reports it at its line (an
+                      endless /dev/zero is not read on) */
     }
     if (ferror(f)) {
         int line = count_lines(b, n);
@@ -374,7 +376,7 @@ static int check_line(const dbi_ini_doc *d, const char *s, size_t n, int line,
                              "this a binary file?)");
     if (n > 0 && s[n - 1] == '\r')
         n--;
-    if (n > DRAWBAR_IO_LINE_MAX)
+    if (n > DRAWBAR_IO_LINE_MAX) /* before the copy: buf has room for this */
         return dbi_error_set(err, DRAWBAR_EINVAL, d->file, line, NULL, NULL,
                              "line too long (%zu characters): at most %d are "
                              "allowed", n, DRAWBAR_IO_LINE_MAX);
@@ -403,14 +405,7 @@ int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err)
         size_t n = nl ? (size_t)(nl - s) : d->len - pos;
         pos += n + (nl != NULL);
         line++;
-        /* the length test on a bounded copy: a line may be huge */
-        st = check_line(d, s, n > DRAWBAR_IO_LINE_MAX + 1
-                                  ? DRAWBAR_IO_LINE_MAX + 1 : n,
-                        line, buf, err);
-        if (st == DRAWBAR_OK && n > DRAWBAR_IO_LINE_MAX + 1)
-            st = dbi_error_set(err, DRAWBAR_EINVAL, d->file, line, NULL, NULL,
-                               "line too long (%zu characters): at most %d "
-                               "are allowed", n, DRAWBAR_IO_LINE_MAX);
+        st = check_line(d, s, n, line, buf, err);
         if (st != DRAWBAR_OK)
             break;
         char *t = buf;
