@@ -96,18 +96,11 @@ static const struct {
     {"tyre_table_front", NULL},  {"tyre_table_rear", NULL},
 };
 
-/* Errors name the file and the section as `drawbar ballast` always did:
- * "t.ini: [ballast]: KEY: what is wrong"; the line is in err->line. */
 static int ballast_error(drawbar_error *err, const char *file, int line,
                          const char *key, const char *value, const char *msg)
 {
-    dbi_error_set(err, DRAWBAR_EINVAL, file, 0, NULL, value,
-                  "[ballast]: %s: %.250s", key, msg);
-    if (err) {
-        err->line = line;
-        dbi_copy_text(err->key, sizeof err->key, key);
-    }
-    return DRAWBAR_EINVAL;
+    return dbi_error_set(err, DRAWBAR_EINVAL, file, line, key, value, "%s",
+                         msg);
 }
 
 int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
@@ -120,9 +113,10 @@ int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
             k = i;
     if (k < 0)
         return ballast_error(err, file, line, key, value,
-                             "unknown key (allowed: front_carrier, "
-                             "rear_ballast, max_mass, min_front_share, "
-                             "tyre_table_front, tyre_table_rear)");
+                             "unknown key in [ballast]: allowed "
+                             "front_carrier, rear_ballast, max_mass, "
+                             "min_front_share, tyre_table_front, "
+                             "tyre_table_rear");
     int *have[6] = {&b->has_front_carrier, &b->has_rear_ballast,
                     &b->has_max_mass, &b->has_min_front_share,
                     &b->has_tyre_table[0], &b->has_tyre_table[1]};
@@ -130,7 +124,8 @@ int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
                        &b->min_front_share};
     if (*have[k])
         return ballast_error(err, file, line, key, value,
-                             "duplicated key: give each key once");
+                             "duplicated key in [ballast]: give each key "
+                             "once");
     char msg[512];
     int bad = k >= 4 ? tyre_table(value, &b->tyre_table[k - 4], msg, sizeof msg)
                      : dbi_quantity_parse(value, ballast_keys[k].dimension,

@@ -92,7 +92,7 @@ static const struct {
     {{"b_r", NULL}, DBI_SEC_REAR, "b (contact width of one tyre, m)"},
 };
 
-static int check_complete(const dbi_keys *c, drawbar_error *err)
+static int check_complete(dbi_keys *c, drawbar_error *err)
 {
     static const int needed[] = {DBI_SEC_TRACTOR, DBI_SEC_FRONT, DBI_SEC_REAR};
     for (size_t i = 0; i < 3; i++)
@@ -102,6 +102,7 @@ static int check_complete(const dbi_keys *c, drawbar_error *err)
                                  "file needs [tractor], [front_tyres] and "
                                  "[rear_tyres]",
                                  dbi_section_names[needed[i]]);
+    apply_designations(c); /* they give b when it is not given */
     for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
         int found = 0;
         for (size_t k = 0; required[i].keys[k]; k++) {
@@ -166,7 +167,6 @@ static int finish_tractor(dbi_keys *c, drawbar_tractor_file *out,
     int st = check_complete(c, err);
     if (st != DRAWBAR_OK)
         return st;
-    apply_designations(c);
     drawbar_tractor_file tf;
     drawbar_tractor_file_init(&tf);
     if ((st = apply_keys(c, &tf.tractor, err)) != DRAWBAR_OK)
