@@ -440,19 +440,11 @@ static int build_obs(run *R)
         if (R->kind == DRAWBAR_CALIB_TRACTOR) {
             ob->F_DP = R->d.has[CLI_COL_F_DP] ? row->v[CLI_COL_F_DP]
                      : row->v[CLI_COL_F_DP_OVER_W] * R->tractors[t].W;
-            if (R->d.has[CLI_COL_ETA_T]) {
-                ob->y[DRAWBAR_CH_ETA_T] = row->v[CLI_COL_ETA_T];
-            } else {
-                double eta = ob->F_DP * row->v[CLI_COL_V]
-                           / (row->v[CLI_COL_M_E] * row->v[CLI_COL_OMEGA_E]);
-                if (!(eta > 0 && eta <= 1)) {
-                    cli_error_msg("%s:%d: columns v, M_e, omega_e: eta_T = F_DP v "
-                                  "/ (M_e omega_e) = %.4g is outside (0, 1]: "
-                                  "check the units (SI: m/s, N m, rad/s)",
-                                  R->d.path, row->line, eta);
-                    return CLI_EXIT_USAGE;
-                }
-                ob->y[DRAWBAR_CH_ETA_T] = eta;
+            drawbar_error de = DRAWBAR_ERROR_INIT;
+            if (drawbar_testdata_eta_T(&R->d, row, R->tractors[t].W,
+                                       &ob->y[DRAWBAR_CH_ETA_T], &de)) {
+                cli_error_msg("%s", de.message);
+                return CLI_EXIT_USAGE;
             }
             ob->y[DRAWBAR_CH_S_F] = row->v[CLI_COL_S_F];
             ob->y[DRAWBAR_CH_S_R] = row->v[CLI_COL_S_R];

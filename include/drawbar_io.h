@@ -339,6 +339,17 @@ DRAWBAR_API int drawbar_testdata_read_buffer(const char *buf, size_t len,
                                              const char *name, int kind,
                                              drawbar_testdata *d,
                                              drawbar_error *err);
+/*
+ * The measured efficiency of drawbar-test row r of d: its eta_T column, or
+ * else (2.22) eta_T = F_DP v / (M_e omega_e) from the raw channels, where
+ * F_DP is the row's F_DP or F_DP_over_W times W (the tractor's weight, N).
+ * DRAWBAR_EINVAL when the result is outside (0, 1] ("FILE:LINE: columns v,
+ * M_e, omega_e: eta_T = ... is outside (0, 1]: check the units").
+ */
+DRAWBAR_API int drawbar_testdata_eta_T(const drawbar_testdata *d,
+                                       const drawbar_data_row *r, double W,
+                                       double *eta_T, drawbar_error *err);
+
 /* Index of test id in d->tests, -1 when absent. */
 DRAWBAR_API int drawbar_testdata_test_index(const drawbar_testdata *d,
                                             const char *id);

@@ -531,3 +531,27 @@ int drawbar_testdata_read_path(const char *path, int kind, drawbar_testdata *d,
     free(buf);
     return rc == 0 ? DRAWBAR_OK : fill_error(err, path, msg);
 }
+
+int drawbar_testdata_eta_T(const drawbar_testdata *d, const drawbar_data_row *r,
+                           double W, double *eta_T, drawbar_error *err)
+{
+    if (!d || !r || !eta_T)
+        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
+                             "no test data row");
+    if (d->has[DRAWBAR_COL_ETA_T]) {
+        *eta_T = r->v[DRAWBAR_COL_ETA_T];
+        return DRAWBAR_OK;
+    }
+    double F = d->has[DRAWBAR_COL_F_DP] ? r->v[DRAWBAR_COL_F_DP]
+                                        : r->v[DRAWBAR_COL_F_DP_OVER_W] * W;
+    double eta = F * r->v[DRAWBAR_COL_V]
+               / (r->v[DRAWBAR_COL_M_E] * r->v[DRAWBAR_COL_OMEGA_E]);
+    if (!(eta > 0 && eta <= 1))
+        return dbi_error_set(err, DRAWBAR_EINVAL, d->path, r->line,
+                             "columns v, M_e, omega_e", NULL,
+                             "eta_T = F_DP v / (M_e omega_e) = %.4g is outside "
+                             "(0, 1]: check the units (SI: m/s, N m, rad/s)",
+                             eta);
+    *eta_T = eta;
+    return DRAWBAR_OK;
+}

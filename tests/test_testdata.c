@@ -173,9 +173,32 @@ static void test_missing_file(void **state)
     assert_null(drawbar_data_col_name(DRAWBAR_NCOLS));
 }
 
+/* eta_T from the raw channels by (2.22), from a memory buffer. */
+static void test_eta_T_derived(void **state)
+{
+    (void)state;
+    const char csv[] = "F_DP_over_W,v,M_e,omega_e\n0.3,1.5,400,200\n0.3,1.5,1,2\n";
+    drawbar_testdata d;
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    assert_int_equal(drawbar_testdata_read_buffer(csv, sizeof csv - 1, "raw.csv",
+                                                  DRAWBAR_DATA_TRACTOR, &d, &e),
+                     DRAWBAR_OK);
+    assert_int_equal((int)d.n, 2);
+    double W = 80e3, eta = 0;
+    assert_int_equal(drawbar_testdata_eta_T(&d, &d.rows[0], W, &eta, &e), DRAWBAR_OK);
+    assert_true(eta == 0.3 * W * 1.5 / (400.0 * 200.0));
+    assert_int_equal(drawbar_testdata_eta_T(&d, &d.rows[1], W, &eta, &e), DRAWBAR_EINVAL);
+    assert_string_equal(e.file, "raw.csv");
+    assert_int_equal(e.line, 3);
+    assert_string_equal(e.key, "columns v, M_e, omega_e");
+    assert_non_null(strstr(e.message, "raw.csv:3: columns v, M_e, omega_e: eta_T = F_DP v"));
+    drawbar_testdata_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_eta_T_derived),
         cmocka_unit_test(test_good_tractor_file),
         cmocka_unit_test(test_raw_channels_and_tests),
         cmocka_unit_test(test_good_wheel_file),
