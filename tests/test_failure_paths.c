@@ -25,7 +25,7 @@
 #include <cmocka.h>
 
 #include "drawbar.h"
-#include "input.h"
+#include "drawbar_io.h"
 
 /* ---- the allocation hook ----------------------------------------------- */
 
@@ -303,19 +303,20 @@ static int body_maximise_grid(int expect_failure)
     return expect_failure ? rc == DRAWBAR_ENOMEM : rc == DRAWBAR_OK;
 }
 
-/* The CLI's readers report out of memory as a message, never crash. */
+/* The library's file readers report out of memory (status and message),
+ * never crash. */
 static int body_load_tractor(int expect_failure)
 {
     char path[4096];
     const char *dir = getenv("DRAWBAR_SOURCE_DIR");
     snprintf(path, sizeof path, "%s/tests/cli/good_tractor.ini", dir ? dir : ".");
-    drawbar_tractor t;
-    cli_error err;
-    memset(&err, 0, sizeof err);
-    int rc = cli_load_tractor(path, &t, &err);
+    drawbar_tractor_file tf;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    int rc = drawbar_tractor_file_load(path, &tf, &err);
     if (!expect_failure)
-        return rc == 0;
-    return rc != 0 && strstr(err.msg, "memory") != NULL;
+        return rc == DRAWBAR_OK;
+    return rc == DRAWBAR_ENOMEM && err.status == DRAWBAR_ENOMEM
+           && strstr(err.message, "memory") != NULL;
 }
 
 static void test_allocation_failures(void **state)
@@ -327,7 +328,7 @@ static void test_allocation_failures(void **state)
     assert_true(every_allocation_fails("drawbar_regression_fit", body_regression) >= 1);
     assert_true(every_allocation_fails("drawbar_maximise_eta_grid", body_maximise_grid) >= 1);
     if (getenv("DRAWBAR_SOURCE_DIR"))
-        assert_true(every_allocation_fails("cli_load_tractor", body_load_tractor) >= 1);
+        assert_true(every_allocation_fails("drawbar_tractor_file_load", body_load_tractor) >= 1);
 }
 
 int main(void)
