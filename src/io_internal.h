@@ -89,12 +89,15 @@ typedef struct dbi_engine_raw dbi_engine_raw;
  * a file is scanned and parsed at its end. */
 dbi_engine_raw *dbi_engine_raw_new(const char *file);
 void dbi_engine_raw_free(dbi_engine_raw *r);
-/* 1 when name is one of engine, gearbox, fuel (which_mask bit 1),
- * implement (bit 2); then the current section becomes it. */
+/* 1 when name is one of engine, gearbox, fuel (mask bit 1u) or implement
+ * (bit 2u); then the current section becomes it (*status: DRAWBAR_OK, or
+ * an error for a duplicated section). */
 int dbi_engine_raw_section(dbi_engine_raw *r, const char *name, int line,
                            unsigned mask, drawbar_error *err, int *status);
 int dbi_engine_raw_key(dbi_engine_raw *r, const char *key, const char *value,
                        int line, drawbar_error *err);
+/* Skip the keys of the current section (another reader's). */
+void dbi_engine_raw_skip(dbi_engine_raw *r);
 /* 1 when any of [engine], [gearbox], [fuel] was given. */
 int dbi_engine_raw_any(const dbi_engine_raw *r);
 int dbi_engine_raw_finish(const dbi_engine_raw *r, const drawbar_tractor *t,
