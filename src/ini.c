@@ -430,3 +430,31 @@ int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err)
         *nlines = line;
     return st;
 }
+
+/* ---- the whole-object checks: the one place the readers call them ---------- */
+
+int dbi_io_tractor_check(const drawbar_tractor *t, char *msg, size_t n)
+{
+    return drawbar_tractor_check(t, msg, n);
+}
+
+int dbi_io_soil_check(const drawbar_soil *s, char *msg, size_t n)
+{
+    return drawbar_soil_check(s, msg, n);
+}
+
+int dbi_io_engine_check(const drawbar_engine *e, char *msg, size_t n)
+{
+    return drawbar_engine_check(e, msg, n);
+}
+
+int dbi_io_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
+                         char *msg, size_t n)
+{
+    return drawbar_gearbox_check(g, t, msg, n);
+}
+
+int dbi_io_implement_check(const drawbar_implement *imp, char *msg, size_t n)
+{
+    return drawbar_implement_check(imp, msg, n);
+}

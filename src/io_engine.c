@@ -449,7 +449,7 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
         e->omega_high_idle = e->omega_rated * (1.0 + d);
     }
     char msg[512];
-    if (drawbar_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
+    if (dbi_io_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
         ferr(err, f, p->sec_line[S_ENGINE], NULL, "[engine] %s", msg);
         return -1;
     }
@@ -509,7 +509,7 @@ static int read_gears(const parsed *p, const drawbar_tractor *t,
     if (vtd) {
         if (parse_one(p, l, "tau_d", vtd, "none", &g->tau_d, err))
             return -1;
-        if (drawbar_gearbox_check(g, t, msg, sizeof msg) != DRAWBAR_OK) {
+        if (dbi_io_gearbox_check(g, t, msg, sizeof msg) != DRAWBAR_OK) {
             ferr(err, f, l, NULL, "%s", msg);
             return -1;
         }
@@ -583,7 +583,7 @@ static int read_fuel(const parsed *p, drawbar_engine *e, drawbar_error *err)
                              e->fuel_density, e->map_sfc + r * nt, nt, err))
             return -1;
     }
-    if (drawbar_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
+    if (dbi_io_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
         ferr(err, f, p->sec_line[S_FUEL], NULL, "[fuel] %s", msg);
         return -1;
     }
@@ -661,7 +661,7 @@ int dbi_engine_raw_implement(const dbi_engine_raw *p, drawbar_implement_file *ou
     if (drawbar_implement_from_d497(F_i, A, B, C, w, d, &out->implement) != DRAWBAR_OK) {
         drawbar_implement x = {F_i, A, B, C, w, d};
         char msg[256];
-        if (drawbar_implement_check(&x, msg, sizeof msg) == DRAWBAR_OK)
+        if (dbi_io_implement_check(&x, msg, sizeof msg) == DRAWBAR_OK)
             snprintf(msg, sizeof msg, "rejected by the library");
         ferr(err, file, p->sec_line[S_IMPLEMENT], NULL, "%s", msg);
         return DRAWBAR_EINVAL;

@@ -81,6 +81,15 @@ const drawbar_param *dbi_find_param(const drawbar_param *table, size_t n,
 int dbi_param_value(const drawbar_param *p, const char *text, double *si,
                     char *msg, size_t msglen);
 
+/* The drawbar_*_check functions, called by the readers only through these
+ * (ini.c): "FIELD: what is wrong (what is allowed)" into msg. */
+int dbi_io_tractor_check(const drawbar_tractor *t, char *msg, size_t n);
+int dbi_io_soil_check(const drawbar_soil *s, char *msg, size_t n);
+int dbi_io_engine_check(const drawbar_engine *e, char *msg, size_t n);
+int dbi_io_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
+                         char *msg, size_t n);
+int dbi_io_implement_check(const drawbar_implement *imp, char *msg, size_t n);
+
 /* ---- io_engine.c: [engine], [gearbox], [fuel] and [implement] ------------- */
 
 typedef struct dbi_engine_raw dbi_engine_raw;

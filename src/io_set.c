@@ -52,7 +52,7 @@ static int set_soil_key(const char *key, const drawbar_param *p,
                              msg);
     drawbar_soil trial = *soil;
     drawbar_soil_set(&trial, p->name, v);
-    if (drawbar_soil_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
+    if (dbi_io_soil_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
         return check_error(err, key, value, msg);
     *soil = trial;
     return DRAWBAR_OK;
@@ -116,7 +116,7 @@ static int set_tractor_key(const char *key, const drawbar_param *p,
         return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
                              msg);
     }
-    if (drawbar_tractor_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
+    if (dbi_io_tractor_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
         return check_error(err, key, value, msg);
     *t = trial;
     return DRAWBAR_OK;

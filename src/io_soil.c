@@ -40,7 +40,7 @@ static int finish_soil(const dbi_keys *c, drawbar_soil *out, drawbar_error *err)
                                  NULL, "rejected by the library");
     }
     char msg[512];
-    if (drawbar_soil_check(&s, msg, sizeof msg) != DRAWBAR_OK) {
+    if (dbi_io_soil_check(&s, msg, sizeof msg) != DRAWBAR_OK) {
         char field[32] = "";
         size_t k = strcspn(msg, ":");
         if (k < sizeof field) {

@@ -148,7 +148,7 @@ static int check_tractor(const dbi_keys *c, const drawbar_tractor *t,
                          drawbar_error *err)
 {
     char msg[512];
-    if (drawbar_tractor_check(t, msg, sizeof msg) == DRAWBAR_OK)
+    if (dbi_io_tractor_check(t, msg, sizeof msg) == DRAWBAR_OK)
         return DRAWBAR_OK;
     char field[32] = "";
     size_t k = strcspn(msg, ":");
