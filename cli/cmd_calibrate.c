@@ -21,7 +21,6 @@
 #include <sys/types.h>
 
 #include "commands.h"
-#include "input.h"
 #include "outfile.h"
 #include "plot.h"
 #include "plot_calibration.h"
@@ -342,12 +341,12 @@ static int parse_options(run *R, int argc, char **argv, cli_args *a)
     return CLI_EXIT_OK;
 }
 
-static void print_cli_error(const cli_error *e)
+static void print_cli_error(const drawbar_error *e)
 {
-    if (strncmp(e->msg, "drawbar", 7) == 0)
-        fprintf(stderr, "%s\n", e->msg);
+    if (strncmp(e->message, "drawbar", 7) == 0)
+        fprintf(stderr, "%s\n", e->message);
     else
-        cli_error_msg("%s", e->msg);
+        cli_error_msg("%s", e->message);
 }
 
 /* Load the tractors of the tests (--tractor NAME or ID=NAME ...). */
@@ -407,12 +406,13 @@ static int load_tractors(run *R, cli_args *a)
                           R->ids[t]);
             return CLI_EXIT_USAGE;
         }
-        cli_error e;
-        memset(&e, 0, sizeof e);
-        if (cli_load_tractor(R->tractor_names[t], &R->tractors[t], &e) != 0) {
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        drawbar_tractor_file tf;
+        if (drawbar_tractor_file_load(R->tractor_names[t], &tf, &e) != DRAWBAR_OK) {
             print_cli_error(&e);
             return CLI_EXIT_USAGE;
         }
+        R->tractors[t] = tf.tractor;
     }
     return CLI_EXIT_OK;
 }
@@ -529,9 +529,8 @@ static int prepare(run *R, cli_args *a)
                  : "tilled-loam";
     if (o->validate && !o->soil)
         return cli_usage_error(a, "--soil is required: the soil to validate");
-    cli_error e;
-    memset(&e, 0, sizeof e);
-    if (cli_load_soil(R->soil_name, &R->soil, &e) != 0) {
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_soil_load(R->soil_name, &R->soil, &e) != DRAWBAR_OK) {
         print_cli_error(&e);
         return CLI_EXIT_USAGE;
     }
@@ -542,13 +541,13 @@ static int prepare(run *R, cli_args *a)
         if (R->kind == DRAWBAR_CALIB_TRACTOR) {
             for (int t = 0; t < R->ntests; t++) {
                 drawbar_soil s1 = R->soil, s2 = R->soil;
-                if (cli_apply_set(o->sets[i], &R->tractors[t], &s1, &s2, &e) != 0) {
+                if (drawbar_apply_set(o->sets[i], &R->tractors[t], &s1, &s2, &e) != DRAWBAR_OK) {
                     print_cli_error(&e);
                     return CLI_EXIT_USAGE;
                 }
             }
         }
-        if (cli_apply_set(o->sets[i], &st, &R->soil, &scratch, &e) != 0) {
+        if (drawbar_apply_set(o->sets[i], &st, &R->soil, &scratch, &e) != DRAWBAR_OK) {
             print_cli_error(&e);
             return CLI_EXIT_USAGE;
         }
@@ -1000,7 +999,7 @@ static int write_outputs(const run *R)
         pre.source = "drawbar calibrate (MODEL.md section 8)";
         pre.eta_tr = R->kind == DRAWBAR_CALIB_TRACTOR ? R->res.eta_tr : 0.0;
         pre.soil = R->res.soil;
-        if (cli_write_soil_ini(o->f, &R->res.soil, &pre) != 0) {
+        if (drawbar_soil_write(o->f, &R->res.soil, &pre, NULL) != DRAWBAR_OK) {
             snprintf(err, sizeof err, "cannot write '%s'", path);
             goto fail;
         }

@@ -16,7 +16,6 @@
 #include <string.h>
 
 #include "commands.h"
-#include "engine_input.h"
 #include "outfile.h"
 #include "output.h"
 #include "plot.h"
@@ -653,13 +652,13 @@ int cmd_field(int argc, char **argv)
 
     drawbar_engine eng;
     drawbar_gearbox gb;
-    cli_error cerr;
+    drawbar_error cerr = DRAWBAR_ERROR_INIT;
     const char *const *notes = NULL;
-    if (cli_load_engine(setup.tractor_arg, engine_file, t, &eng, &gb, &notes,
-                        &cerr) != 0) {
-        fprintf(stderr, "%s%s\n", strncmp(cerr.msg, "drawbar", 7) ? "drawbar: "
+    if (drawbar_engine_load(setup.tractor_arg, engine_file, t, &eng, &gb, &notes,
+                            &cerr) != DRAWBAR_OK) {
+        fprintf(stderr, "%s%s\n", strncmp(cerr.message, "drawbar", 7) ? "drawbar: "
                                                                    : "",
-                cerr.msg);
+                cerr.message);
         return CLI_EXIT_USAGE;
     }
     char emsg[512];
@@ -681,6 +680,7 @@ int cmd_field(int argc, char **argv)
     memset(&spec, 0, sizeof spec);
     char err[512];
     drawbar_implement imp;
+    drawbar_implement_file impf;
     char impl_name[256] = "";
     double impl_width = 0.0;
     if (pull_arg) {
@@ -689,11 +689,13 @@ int cmd_field(int argc, char **argv)
         if (!(spec.F_DP >= 0))
             return cli_usage_error(&a, "--pull: must not be negative");
     } else {
-        if (cli_load_implement(impl_arg, &imp, impl_name, sizeof impl_name,
-                               &impl_width, &cerr) != 0) {
-            fprintf(stderr, "drawbar: %s\n", cerr.msg);
+        if (drawbar_implement_read_path(impl_arg, &impf, &cerr) != DRAWBAR_OK) {
+            fprintf(stderr, "drawbar: %s\n", cerr.message);
             return CLI_EXIT_USAGE;
         }
+        imp = impf.implement;
+        snprintf(impl_name, sizeof impl_name, "%s", impf.name);
+        impl_width = impf.working_width;
         spec.implement = &imp;
         spec.width = impl_width;
     }

@@ -9,7 +9,6 @@
 #include <string.h>
 
 #include "commands.h"
-#include "input.h"
 #include "output.h"
 #include "units.h"
 
@@ -174,11 +173,10 @@ int cmd_wheel(int argc, char **argv)
 
     drawbar_soil soil, scratch_soil;
     drawbar_tractor scratch_tractor;
-    cli_error cerr;
-    memset(&cerr, 0, sizeof cerr);
+    drawbar_error cerr = DRAWBAR_ERROR_INIT;
     memset(&scratch_tractor, 0, sizeof scratch_tractor);
-    if (cli_load_soil(soil_arg, &soil, &cerr) != 0) {
-        cli_error_msg("%s", cerr.msg);
+    if (drawbar_soil_load(soil_arg, &soil, &cerr) != DRAWBAR_OK) {
+        cli_error_msg("%s", cerr.message);
         return CLI_EXIT_USAGE;
     }
     (void)drawbar_tractor_preset_get("standard", &scratch_tractor);
@@ -188,9 +186,9 @@ int cmd_wheel(int argc, char **argv)
                                    "be set here (see 'drawbar show soil "
                                    "lete-sand')", sets[i]);
         scratch_soil = soil;
-        if (cli_apply_set(sets[i], &scratch_tractor, &soil, &scratch_soil,
-                          &cerr) != 0) {
-            cli_error_msg("%s", cerr.msg);
+        if (drawbar_apply_set(sets[i], &scratch_tractor, &soil, &scratch_soil,
+                              &cerr) != DRAWBAR_OK) {
+            cli_error_msg("%s", cerr.message);
             return CLI_EXIT_USAGE;
         }
     }

@@ -1,6 +1,6 @@
 /*
  * fuzz_args.c -- the option parser (cli_args_*), the shared tractor and
- * soil options (cli_setup_option, --set through cli_apply_set) and the
+ * soil options (cli_setup_option, --set through drawbar_apply_set) and the
  * value parsers the subcommands use, on an arbitrary argument vector.
  *
  * Input layout: the arguments separated by NUL bytes (at most 64); the
@@ -17,7 +17,6 @@
 
 #include "args.h"
 #include "commands.h"
-#include "input.h"
 #include "units.h"
 
 #define FUZZ_MAX_ARGS 64
