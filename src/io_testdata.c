@@ -479,7 +479,18 @@ static int fill_error(drawbar_error *err, const char *path, const char *msg)
             key[k] = '\0';
         }
     }
-    dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL, "%s", msg);
+    /* the offending cell, where the message quotes it: ": 'abc' ..." */
+    char value[DRAWBAR_ERROR_VALUE_MAX] = "";
+    const char *q = strstr(m, ": '");
+    if (key[0] && q) {
+        const char *close = strchr(q + 3, '\'');
+        size_t k = close ? (size_t)(close - (q + 3)) : 0;
+        if (close && k < sizeof value) {
+            memcpy(value, q + 3, k);
+            value[k] = '\0';
+        }
+    }
+    dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, value, "%s", msg);
     if (err) {
         if (!strcmp(msg, "out of memory"))
             err->status = DRAWBAR_ENOMEM;

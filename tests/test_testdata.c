@@ -193,6 +193,16 @@ static void test_eta_T_derived(void **state)
     assert_string_equal(e.key, "columns v, M_e, omega_e");
     assert_non_null(strstr(e.message, "raw.csv:3: columns v, M_e, omega_e: eta_T = F_DP v"));
     drawbar_testdata_free(&d);
+    /* a bad cell: file, line, column and the cell in the report */
+    const char bad[] = "F_DP,eta_T\n20000,0.6\n21000,abc\n";
+    assert_int_equal(drawbar_testdata_read_buffer(bad, sizeof bad - 1, "bad.csv",
+                                                  DRAWBAR_DATA_TRACTOR, &d, &e),
+                     DRAWBAR_EINVAL);
+    assert_string_equal(e.file, "bad.csv");
+    assert_int_equal(e.line, 3);
+    assert_string_equal(e.key, "eta_T");
+    assert_string_equal(e.value, "abc");
+    assert_non_null(strstr(e.message, "bad.csv:3: column eta_T: 'abc' is not a number"));
 }
 
 int main(void)
