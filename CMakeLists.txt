@@ -25,7 +25,6 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
-pkg_check_modules(INIH     REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(PLPLOT   REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(LAPACKE  REQUIRED IMPORTED_TARGET lapacke)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -52,7 +51,7 @@ set(DRAWBAR_SOVERSION 0)
 # libraries below link them).  A new one also goes into drawbar.pc.in
 # (Requires.private / Libs.private) and cmake/drawbarConfig.cmake.in (which
 # re-creates the imported targets for users of drawbar::drawbar_static).
-set(DRAWBAR_LIB_DEPS PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C m)
+set(DRAWBAR_LIB_DEPS PkgConfig::CMINPACK PkgConfig::LAPACKE OpenMP::OpenMP_C csv m)
 
 # one source of the version: project() above -> drawbar_version.h
 configure_file(${PROJECT_SOURCE_DIR}/include/drawbar_version.h.in
@@ -104,8 +103,8 @@ list(FILTER DRAWBAR_CLI_SRC EXCLUDE REGEX ".*/main\\.c$")
 # drawbar_cli links no libdrawbar: each executable below picks one
 add_library(drawbar_cli STATIC ${DRAWBAR_CLI_SRC})
 target_include_directories(drawbar_cli PUBLIC ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(drawbar_cli PUBLIC drawbar_headers PkgConfig::INIH PkgConfig::PLPLOT
-                                         ${CSV_LIB} OpenMP::OpenMP_C ${M_LIB})
+target_link_libraries(drawbar_cli PUBLIC drawbar_headers PkgConfig::PLPLOT
+                                         OpenMP::OpenMP_C ${M_LIB})
 if(EXISTS ${PROJECT_SOURCE_DIR}/cli/main.c)
   add_executable(drawbar_exe cli/main.c)
   # the build tree's binary finds build/libdrawbar.so by its build RPATH,

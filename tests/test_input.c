@@ -1,6 +1,6 @@
 /*
  * test_input.c -- the parameter tables and presets of src/soil.c and
- * src/tractor.c, and cli/input.c: INI round trips for every preset, the
+ * src/tractor.c, and the library's file readers (drawbar_io.h): INI round trips for every preset, the
  * derived radii of the reference tractors, aliases and derived keys, --set,
  * and every error path of the file reader (each message must carry
  * FILE:LINE: KEY).
@@ -23,8 +23,45 @@
 #include <cmocka.h>
 
 #include "drawbar.h"
-#include "input.h"
+#include "drawbar_io.h"
 #include "test_errmsg.h"
+
+/* The library's readers, 0 or -1 (the message in err->message). */
+static int load_tractor(const char *name, drawbar_tractor *t, drawbar_error *err)
+{
+    drawbar_tractor_file tf;
+    drawbar_tractor_file_init(&tf);
+    int st = drawbar_tractor_file_load(name, &tf, err);
+    if (st == DRAWBAR_OK)
+        *t = tf.tractor; /* untouched on failure */
+    return st == DRAWBAR_OK ? 0 : -1;
+}
+
+static int load_soil(const char *name, drawbar_soil *s, drawbar_error *err)
+{
+    return drawbar_soil_load(name, s, err) == DRAWBAR_OK ? 0 : -1;
+}
+
+static int apply_set(const char *a, drawbar_tractor *t, drawbar_soil *f,
+                     drawbar_soil *r, drawbar_error *err)
+{
+    return drawbar_apply_set(a, t, f, r, err) == DRAWBAR_OK ? 0 : -1;
+}
+
+static int write_tractor(FILE *f, const drawbar_tractor *t,
+                         const drawbar_tractor_preset *preset)
+{
+    drawbar_tractor_file tf;
+    drawbar_tractor_file_init(&tf);
+    tf.tractor = *t;
+    return drawbar_tractor_file_write(f, &tf, preset, NULL) == DRAWBAR_OK ? 0 : -1;
+}
+
+static int write_soil(FILE *f, const drawbar_soil *s,
+                      const drawbar_soil_preset *preset)
+{
+    return drawbar_soil_write(f, s, preset, NULL) == DRAWBAR_OK ? 0 : -1;
+}
 
 static char tmpdir[256];
 static int file_counter;
@@ -103,14 +140,14 @@ static void expect_error(int soil, const char *content, size_t len, int line,
                          const char *piece)
 {
     const char *path = write_file_n(soil ? "s.ini" : "t.ini", content, len);
-    cli_error err;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
     memset(&err, 0, sizeof err);
     drawbar_tractor t;
     drawbar_soil s;
     memset(&t, 0x5a, sizeof t);
     memset(&s, 0x5a, sizeof s);
-    int r = soil ? cli_load_soil(path, &s, &err)
-                 : cli_load_tractor(path, &t, &err);
+    int r = soil ? load_soil(path, &s, &err)
+                 : load_tractor(path, &t, &err);
     if (r != -1)
         fail_msg("accepted a bad file:\n%s", content);
     char prefix[600];
@@ -118,10 +155,10 @@ static void expect_error(int soil, const char *content, size_t len, int line,
         snprintf(prefix, sizeof prefix, "%s:%d: ", path, line);
     else
         snprintf(prefix, sizeof prefix, "%s: ", path);
-    if (strncmp(err.msg, prefix, strlen(prefix)) != 0)
-        fail_msg("message '%s' does not start with '%s'", err.msg, prefix);
-    if (piece && !strstr(err.msg, piece))
-        fail_msg("message '%s' lacks '%s'", err.msg, piece);
+    if (strncmp(err.message, prefix, strlen(prefix)) != 0)
+        fail_msg("message '%s' does not start with '%s'", err.message, prefix);
+    if (piece && !strstr(err.message, piece))
+        fail_msg("message '%s' lacks '%s'", err.message, piece);
     /* the output is untouched on failure */
     unsigned char pattern[sizeof(drawbar_tractor)];
     memset(pattern, 0x5a, sizeof pattern);
@@ -421,12 +458,12 @@ static void test_round_trip_tractors(void **state)
         snprintf(path, sizeof path, "%s/rt_%s.ini", tmpdir, p[i].name);
         FILE *f = fopen(path, "w");
         assert_non_null(f);
-        assert_int_equal(cli_write_tractor_ini(f, &p[i].tractor, &p[i]), 0);
+        assert_int_equal(write_tractor(f, &p[i].tractor, &p[i]), 0);
         assert_int_equal(fclose(f), 0);
         drawbar_tractor t;
-        cli_error err;
-        if (cli_load_tractor(path, &t, &err) != 0)
-            fail_msg("%s: %s", p[i].name, err.msg);
+        drawbar_error err = DRAWBAR_ERROR_INIT;
+        if (load_tractor(path, &t, &err) != 0)
+            fail_msg("%s: %s", p[i].name, err.message);
         assert_memory_equal(&t, &p[i].tractor, sizeof t); /* bit for bit */
         /* the notes are in the file as comments */
         f = fopen(path, "r");
@@ -447,11 +484,11 @@ static void test_round_trip_tractors(void **state)
     char path[512];
     snprintf(path, sizeof path, "%s/rt_odd.ini", tmpdir);
     FILE *f = fopen(path, "w");
-    assert_int_equal(cli_write_tractor_ini(f, &t, NULL), 0);
+    assert_int_equal(write_tractor(f, &t, NULL), 0);
     fclose(f);
-    cli_error err;
-    if (cli_load_tractor(path, &back, &err) != 0)
-        fail_msg("%s", err.msg);
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    if (load_tractor(path, &back, &err) != 0)
+        fail_msg("%s", err.message);
     assert_memory_equal(&t, &back, sizeof t);
 }
 
@@ -465,12 +502,12 @@ static void test_round_trip_soils(void **state)
         snprintf(path, sizeof path, "%s/rt_%s.ini", tmpdir, p[i].name);
         FILE *f = fopen(path, "w");
         assert_non_null(f);
-        assert_int_equal(cli_write_soil_ini(f, &p[i].soil, &p[i]), 0);
+        assert_int_equal(write_soil(f, &p[i].soil, &p[i]), 0);
         assert_int_equal(fclose(f), 0);
         drawbar_soil s;
-        cli_error err;
-        if (cli_load_soil(path, &s, &err) != 0)
-            fail_msg("%s: %s", p[i].name, err.msg);
+        drawbar_error err = DRAWBAR_ERROR_INIT;
+        if (load_soil(path, &s, &err) != 0)
+            fail_msg("%s: %s", p[i].name, err.message);
         assert_memory_equal(&s, &p[i].soil, sizeof s);
     }
 }
@@ -481,17 +518,18 @@ static void test_load_valid(void **state)
 {
     (void)state;
     drawbar_tractor t, std;
-    cli_error err;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    memset(&t, 0, sizeof t);
     drawbar_tractor_preset_get("standard", &std);
     const char *path = write_file("std.ini", STD_TRACTOR);
-    if (cli_load_tractor(path, &t, &err) != 0)
-        fail_msg("%s", err.msg);
+    if (load_tractor(path, &t, &err) != 0)
+        fail_msg("%s", err.message);
     assert_true(t.W == 87200.0 && t.h == 0.56 && t.L == 0.0659 &&
                 t.r_f == 0.702 && t.b_f == 0.6);
     /* presets by name */
-    assert_int_equal(cli_load_tractor("maxxum-115", &t, &err), 0);
+    assert_int_equal(load_tractor("maxxum-115", &t, &err), 0);
     drawbar_soil s;
-    assert_int_equal(cli_load_soil("tilled-loam", &s, &err), 0);
+    assert_int_equal(load_soil("tilled-loam", &s, &err), 0);
 
     /* aliases and derived keys, comments, CRLF, blanks, BOM, no tau_tr */
     path = write_file("alias.ini",
@@ -511,8 +549,8 @@ static void test_load_valid(void **state)
                       "[rear_tyres]\r\n"
                       "r = 0.9\r\n"
                       "b = 0.75\r\n");
-    if (cli_load_tractor(path, &t, &err) != 0)
-        fail_msg("%s", err.msg);
+    if (load_tractor(path, &t, &err) != 0)
+        fail_msg("%s", err.message);
     assert_true(t.W == 8890.0 * DRAWBAR_G);
     assert_true(t.K_M == 1.0 - 1.2096 / 2.88);
     assert_true(t.r_f == 0.78 * 0.9);
@@ -522,11 +560,11 @@ static void test_load_valid(void **state)
 
     /* soil with units, c_3 defaulted */
     path = write_file("soil.ini", soil_with(10, NULL));
-    if (cli_load_soil(path, &s, &err) != 0)
-        fail_msg("%s", err.msg);
+    if (load_soil(path, &s, &err) != 0)
+        fail_msg("%s", err.message);
     assert_true(s.c == 900.0 && s.j_0 == 0.0115 && s.c_3 == -0.125);
     path = write_file("soil_deg.ini", soil_with(6, "phi = 31.5 deg"));
-    assert_int_equal(cli_load_soil(path, &s, &err), 0);
+    assert_int_equal(load_soil(path, &s, &err), 0);
     assert_true(fabs(s.phi - 31.5 * 3.14159265358979323846 / 180) < 1e-15);
 }
 
@@ -654,7 +692,7 @@ static void test_errors_values(void **state)
 static void test_errors_files(void **state)
 {
     (void)state;
-    cli_error err;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
     drawbar_tractor t;
     drawbar_soil s;
     /* empty file */
@@ -664,38 +702,44 @@ static void test_errors_files(void **state)
     char dir[512];
     snprintf(dir, sizeof dir, "%s/adir", tmpdir);
     assert_int_equal(mkdir(dir, 0700), 0);
-    assert_int_equal(cli_load_tractor(dir, &t, &err), -1);
-    assert_non_null(strstr(err.msg, dir));
-    assert_non_null(strstr(err.msg, "is a directory, not a tractor file"));
-    assert_int_equal(cli_load_soil(dir, &s, &err), -1);
-    assert_non_null(strstr(err.msg, "is a directory, not a soil file"));
+    assert_int_equal(load_tractor(dir, &t, &err), -1);
+    assert_non_null(strstr(err.message, dir));
+    assert_non_null(strstr(err.message, "is a directory, not a tractor file"));
+    assert_int_equal(load_soil(dir, &s, &err), -1);
+    assert_non_null(strstr(err.message, "is a directory, not a soil file"));
     /* neither a preset nor a file */
-    assert_int_equal(cli_load_tractor("standart", &t, &err), -1);
-    assert_non_null(strstr(err.msg, "unknown tractor 'standart': not a preset "
+    assert_int_equal(load_tractor("standart", &t, &err), -1);
+    assert_non_null(strstr(err.message, "unknown tractor 'standart': not a preset "
                                     "(did you mean 'standard'?"));
-    assert_non_null(strstr(err.msg, "no file of that name"));
-    assert_int_equal(cli_load_soil("clay", &s, &err), -1);
-    assert_non_null(strstr(err.msg, "unknown soil 'clay': not a preset (one of: "
+    assert_non_null(strstr(err.message, "no file of that name"));
+    assert_int_equal(load_soil("clay", &s, &err), -1);
+    assert_non_null(strstr(err.message, "unknown soil 'clay': not a preset (one of: "
                                     "lete-sand, tilled-clayey-loam"));
-    assert_int_equal(cli_load_soil("", &s, &err), -1);
-    assert_int_equal(cli_load_tractor(NULL, &t, &err), -1);
+    assert_int_equal(load_soil("", &s, &err), -1);
+    assert_int_equal(load_tractor(NULL, &t, &err), -1);
     /* unreadable (skipped when running as root) */
     const char *path = write_file("noread.ini", STD_TRACTOR);
     chmod(path, 0);
     if (geteuid() != 0) {
-        assert_int_equal(cli_load_tractor(path, &t, &err), -1);
-        assert_non_null(strstr(err.msg, "cannot read tractor file"));
+        assert_int_equal(load_tractor(path, &t, &err), -1);
+        assert_non_null(strstr(err.message, "cannot read tractor file"));
     }
     /* non-UTF-8 bytes, NUL bytes, overlong lines, truncated files */
     expect_error(0, std_with(3, "B = 2.88 \xff m"), (size_t)-1, 3,
                  "invalid byte 0xff at column 10: the file must be UTF-8");
     expect_error(1, soil_with(5, "c = 0.9 k\xe9Pa"), (size_t)-1, 5, "invalid byte 0xe9");
     expect_error(0, "[tractor]\nW = 8\0\x01\x02", 16, 2, "NUL byte");
-    char longline[1200];
+    /* a line one character above DRAWBAR_IO_LINE_MAX (a shorter one reads:
+     * test_io_roundtrip) */
+    static char longline[DRAWBAR_IO_LINE_MAX + 2];
     memset(longline, 'x', sizeof longline);
     memcpy(longline, "# ", 2);
     longline[sizeof longline - 1] = '\0';
-    expect_error(0, std_with(3, longline), (size_t)-1, 3, "line too long (1199 characters)");
+    char *big = malloc(strlen(STD_TRACTOR) + sizeof longline + 2);
+    assert_non_null(big);
+    sprintf(big, "%s%s\n", STD_TRACTOR, longline);
+    expect_error(0, big, (size_t)-1, 15, "line too long (65537 characters)");
+    free(big);
     /* truncated: the file stops in the middle of the [front_tyres] line */
     char trunc[4096];
     snprintf(trunc, sizeof trunc, "%s", STD_TRACTOR);
@@ -725,23 +769,23 @@ static void test_apply_set(void **state)
     (void)state;
     drawbar_tractor t, t0;
     drawbar_soil f, r, f0, r0;
-    cli_error err;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
     drawbar_tractor_preset_get("standard", &t);
     drawbar_soil_preset_get("lete-sand", &f);
     drawbar_soil_preset_get("lete-sand", &r);
-    assert_int_equal(cli_apply_set("h=500mm", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set("h=500mm", &t, &f, &r, &err), 0);
     assert_true(t.h == 0.5);
-    assert_int_equal(cli_apply_set(" K_M = 60 % ", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set(" K_M = 60 % ", &t, &f, &r, &err), 0);
     assert_true(t.K_M == 0.6);
-    assert_int_equal(cli_apply_set("mass=8t", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set("mass=8t", &t, &f, &r, &err), 0);
     assert_true(t.W == 8000.0 * DRAWBAR_G);
-    assert_int_equal(cli_apply_set("K_W=0.8", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set("K_W=0.8", &t, &f, &r, &err), 0);
     assert_true(t.r_f == 0.8 * 0.9);
-    assert_int_equal(cli_apply_set("c=1kPa", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set("c=1kPa", &t, &f, &r, &err), 0);
     assert_true(f.c == 1000.0 && r.c == 1000.0);
-    assert_int_equal(cli_apply_set("front.c=2kPa", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set("front.c=2kPa", &t, &f, &r, &err), 0);
     assert_true(f.c == 2000.0 && r.c == 1000.0);
-    assert_int_equal(cli_apply_set("rear.phi=30deg", &t, &f, &r, &err), 0);
+    assert_int_equal(apply_set("rear.phi=30deg", &t, &f, &r, &err), 0);
     assert_true(f.phi == 0.55 && fabs(r.phi - 0.5235987755982988) < 1e-15);
 
     t0 = t;
@@ -749,9 +793,9 @@ static void test_apply_set(void **state)
     r0 = r;
 #define SET_FAILS(text, piece)                                              \
     do {                                                                    \
-        assert_int_equal(cli_apply_set(text, &t, &f, &r, &err), -1);        \
-        if (!strstr(err.msg, piece))                                        \
-            fail_msg("--set %s: '%s' lacks '%s'", text, err.msg, piece);    \
+        assert_int_equal(apply_set(text, &t, &f, &r, &err), -1);        \
+        if (!strstr(err.message, piece))                                        \
+            fail_msg("--set %s: '%s' lacks '%s'", text, err.message, piece);    \
         assert_memory_equal(&t, &t0, sizeof t);                             \
         assert_memory_equal(&f, &f0, sizeof f);                             \
         assert_memory_equal(&r, &r0, sizeof r);                             \

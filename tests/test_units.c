@@ -1,5 +1,5 @@
 /*
- * test_units.c -- cli_parse_quantity() against hand-derived conversions,
+ * test_units.c -- parse_q() against hand-derived conversions,
  * and every error path (unknown unit, junk, NaN, Inf, empty, overflow);
  * drawbar_strerror() and drawbar_version().
  */
@@ -14,7 +14,22 @@
 #include <cmocka.h>
 
 #include "drawbar.h"
-#include "units.h"
+#include "drawbar_io.h"
+
+/* drawbar_quantity_parse with the message copied into err (may be NULL). */
+static int parse_q(const char *text, const char *dim, double *v, char *err,
+                   size_t errlen)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    int st = drawbar_quantity_parse(text, dim, v, err ? &e : NULL);
+    if (st != DRAWBAR_OK && err && errlen) {
+        snprintf(err, errlen, "%.*s", (int)(errlen - 1), e.message);
+        assert_int_equal(e.status, st);
+        if (text)
+            assert_int_equal(strncmp(e.value, text, sizeof e.value - 1), 0);
+    }
+    return st == DRAWBAR_OK ? 0 : -1;
+}
 
 /* Parse text as dimension; the value must equal want to within tol
  * relative (0: exactly). */
@@ -22,7 +37,7 @@ static void ok(const char *text, const char *dim, double want, double tol)
 {
     char err[256] = "";
     double v = -12345.0;
-    int r = cli_parse_quantity(text, dim, &v, err, sizeof err);
+    int r = parse_q(text, dim, &v, err, sizeof err);
     if (r != 0)
         fail_msg("'%s' as %s: unexpected error: %s", text, dim, err);
     if (tol == 0.0) {
@@ -40,7 +55,7 @@ static void bad(const char *text, const char *dim, const char *piece1,
 {
     char err[256] = "";
     double v = 42.0;
-    int r = cli_parse_quantity(text, dim, &v, err, sizeof err);
+    int r = parse_q(text, dim, &v, err, sizeof err);
     if (r != -1)
         fail_msg("'%s' as %s: accepted (%.17g), should fail", text, dim, v);
     assert_true(v == 42.0); /* output untouched */
@@ -186,17 +201,17 @@ static void test_bad_calls(void **state)
     (void)state;
     double v = 1.0;
     char err[128];
-    assert_int_equal(cli_parse_quantity("1", "volume", &v, err, sizeof err), -1);
+    assert_int_equal(parse_q("1", "volume", &v, err, sizeof err), -1);
     assert_non_null(strstr(err, "unknown dimension"));
-    assert_int_equal(cli_parse_quantity(NULL, "length", &v, err, sizeof err), -1);
+    assert_int_equal(parse_q(NULL, "length", &v, err, sizeof err), -1);
     /* a NULL / zero-size message buffer is allowed */
-    assert_int_equal(cli_parse_quantity("x", "length", &v, NULL, 0), -1);
+    assert_int_equal(parse_q("x", "length", &v, NULL, 0), -1);
     /* a tiny buffer truncates the message, never overflows */
     char tiny[8];
-    assert_int_equal(cli_parse_quantity("1 zz", "length", &v, tiny, sizeof tiny), -1);
+    assert_int_equal(parse_q("1 zz", "length", &v, tiny, sizeof tiny), -1);
     assert_int_equal(strlen(tiny), sizeof tiny - 1);
-    assert_string_equal(cli_units_for("force"), "N, kN, MN, lbf");
-    assert_string_equal(cli_units_for("nonsense"), "");
+    assert_string_equal(drawbar_units_for("force"), "N, kN, MN, lbf");
+    assert_string_equal(drawbar_units_for("nonsense"), "");
 }
 
 static void test_status(void **state)
