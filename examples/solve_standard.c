@@ -4,7 +4,10 @@
  * The thesis's standard MFWD tractor (Regazzi 2019, Table 2.2) pulls
  * 27.5 kN on LETE sand (Table 2.1): solve the equilibrium of the chassis
  * and print the slips of both axles and the efficiencies.  The same point
- * as `drawbar solve --pull 27.5kN`.
+ * as `drawbar solve --pull 27.5kN`.  The library reads the inputs as the
+ * command does: a preset name or an INI file, and a pull with its unit:
+ *
+ *   ./solve_standard [TRACTOR [SOIL [PULL]]]     e.g. maxxum-115.ini tilled-loam 0.3W
  *
  * Build (after cmake --install of drawbar):
  *   cc solve_standard.c $(pkg-config --cflags --libs drawbar) -o solve_standard
@@ -13,20 +16,29 @@
 #include <stdio.h>
 
 #include <drawbar.h>
+#include <drawbar_io.h>
 
-int main(void)
+int main(int argc, char **argv)
 {
-    drawbar_tractor tractor;
+    const char *tractor_arg = argc > 1 ? argv[1] : "standard";
+    const char *soil_arg = argc > 2 ? argv[2] : "lete-sand";
+    const char *pull_arg = argc > 3 ? argv[3] : "27.5kN";
+    drawbar_error err = DRAWBAR_ERROR_INIT; /* file, line, key, value, message */
+    drawbar_tractor_file tf;                /* [tractor], tyres, engine, ... */
     drawbar_soil soil;
     drawbar_point point;
     drawbar_solver *solver;
+    double pull;
     int status;
 
-    /* Inputs are plain structs in SI units; the presets fill them. */
-    if (drawbar_tractor_preset_get("standard", &tractor) != DRAWBAR_OK ||
-        drawbar_soil_preset_get("lete-sand", &soil) != DRAWBAR_OK) {
-        fprintf(stderr, "solve_standard: preset missing\n");
-        return 1;
+    /* Inputs are plain structs in SI units; the readers fill them from a
+     * preset name or a file and apply the model's defaults. */
+    drawbar_tractor_file_init(&tf);
+    if (drawbar_tractor_file_load(tractor_arg, &tf, &err) != DRAWBAR_OK ||
+        drawbar_soil_load(soil_arg, &soil, &err) != DRAWBAR_OK ||
+        drawbar_pull_parse(pull_arg, tf.tractor.W, &pull, &err) != DRAWBAR_OK) {
+        fprintf(stderr, "solve_standard: %s\n", err.message);
+        return 2;
     }
 
     /* A solver workspace holds the quadrature nodes: one per thread.
@@ -38,13 +50,15 @@ int main(void)
     }
 
     /* The pull is in newtons.  Both axles run on the same soil; NULL guess:
-     * a cold start.  Every function returns a status (DRAWBAR_OK == 0). */
-    status = drawbar_solve(solver, &tractor, &soil, &soil, 27.5e3, NULL, &point);
-    drawbar_solver_free(solver);
+     * a cold start.  Every function returns a status (DRAWBAR_OK == 0); a
+     * failed call leaves its report in the solver. */
+    status = drawbar_solve(solver, &tf.tractor, &soil, &soil, pull, NULL, &point);
     if (status != DRAWBAR_OK) {
-        fprintf(stderr, "solve_standard: %s\n", drawbar_strerror(status));
+        fprintf(stderr, "solve_standard: %s\n", drawbar_solver_error(solver)->message);
+        drawbar_solver_free(solver);
         return 1;
     }
+    drawbar_solver_free(solver);
 
     /* Slips and efficiencies are fractions; print them in per cent. */
     printf("libdrawbar %s\n", drawbar_version());
