@@ -357,15 +357,15 @@ int cmd_ballast(int argc, char **argv)
     cli_args_init(&a, argc, argv, "drawbar ballast");
     cli_setup_init(&setup);
     const cli_opt opts[] = {
-        {"--pull", &pull_arg},
-        {"--front-carrier", &front_arg},
-        {"--rear-ballast", &rear_arg},
-        {"--max-mass", &max_arg},
-        {"--min-front-share", &share_arg},
-        {"--tyre-pressure", &press_arg},
-        {"--tyre-table-front", &table_arg[0]},
-        {"--tyre-table-rear", &table_arg[1]},
-        {NULL, NULL},
+        CLI_VALUE("--pull", &pull_arg),
+        CLI_VALUE("--front-carrier", &front_arg),
+        CLI_VALUE("--rear-ballast", &rear_arg),
+        CLI_VALUE("--max-mass", &max_arg),
+        CLI_VALUE("--min-front-share", &share_arg),
+        CLI_VALUE("--tyre-pressure", &press_arg),
+        CLI_VALUE("--tyre-table-front", &table_arg[0]),
+        CLI_VALUE("--tyre-table-rear", &table_arg[1]),
+        CLI_END,
     };
     int pr = cli_setup_parse(&a, &setup, ballast_usage, opts);
     if (pr >= 0)

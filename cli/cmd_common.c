@@ -313,10 +313,38 @@ void cli_no_equilibrium(const drawbar_tractor *t, double F,
     }
 }
 
+/* Take the current argument if it is one of opts: 1 taken, 0 not one of
+ * them, -1 a usage error (printed). */
+static int take_option(cli_args *a, const cli_opt *opts)
+{
+    const cli_opt *o = opts;
+    while (o->name && !cli_args_is(a, o->name))
+        o++;
+    if (!o->name)
+        return 0;
+    if (!o->value) {
+        if (cli_args_flag(a))
+            return -1;
+        *o->flag = 1;
+        return 1;
+    }
+    const char **slot = o->value;
+    if (o->count) {
+        if (*o->count >= o->max) {
+            cli_usage_error(a, o->full, o->max);
+            return -1;
+        }
+        slot = &o->value[(*o->count)++];
+    }
+    return (*slot = cli_args_value(a)) ? 1 : -1;
+}
+
 int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt *opts)
 {
     while (cli_args_next(a)) {
-        int r = cli_setup_option(s, a);
+        int r = s ? cli_setup_option(s, a) : 0;
+        if (r == 0)
+            r = take_option(a, opts);
         if (r < 0)
             return CLI_EXIT_USAGE;
         if (r > 0)
@@ -324,16 +352,13 @@ int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt 
         if (cli_args_is(a, "--help") || cli_args_is(a, "-h")) {
             if (cli_args_flag(a))
                 return CLI_EXIT_USAGE;
-            printf(usage, cli_setup_help);
+            if (s)
+                printf(usage, cli_setup_help);
+            else
+                fputs(usage, stdout);
             return cli_finish_stdout(CLI_EXIT_OK);
         }
-        const cli_opt *o = opts;
-        while (o->name && !cli_args_is(a, o->name))
-            o++;
-        if (!o->name)
-            return cli_args_unknown(a);
-        if (!(*o->value = cli_args_value(a)))
-            return CLI_EXIT_USAGE;
+        return cli_args_unknown(a);
     }
     return -1;
 }

@@ -283,14 +283,14 @@ int cmd_compare(int argc, char **argv)
     cli_setup_init(&setup);
 
     const cli_opt opts[] = {
-        {"--models", &models_arg},
-        {"--points", &points_arg},
-        {"--pull-max", &max_arg},
-        {"--max-pull", &max_arg2},
-        {"--output", &output_arg},
-        {"--plot", &plot_arg},
-        {"--format", &format_arg},
-        {NULL, NULL},
+        CLI_VALUE("--models", &models_arg),
+        CLI_VALUE("--points", &points_arg),
+        CLI_VALUE("--pull-max", &max_arg),
+        CLI_VALUE("--max-pull", &max_arg2),
+        CLI_VALUE("--output", &output_arg),
+        CLI_VALUE("--plot", &plot_arg),
+        CLI_VALUE("--format", &format_arg),
+        CLI_END,
     };
     int pr = cli_setup_parse(&a, &setup, compare_usage, opts);
     if (pr >= 0)

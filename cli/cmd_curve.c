@@ -46,12 +46,12 @@ int cmd_curve(int argc, char **argv)
     cli_setup_init(&setup);
 
     const cli_opt opts[] = {
-        {"--points", &points_arg},
-        {"--max-pull", &max_arg},
-        {"--output", &output_arg},
-        {"--plot", &plot_arg},
-        {"--format", &format_arg},
-        {NULL, NULL},
+        CLI_VALUE("--points", &points_arg),
+        CLI_VALUE("--max-pull", &max_arg),
+        CLI_VALUE("--output", &output_arg),
+        CLI_VALUE("--plot", &plot_arg),
+        CLI_VALUE("--format", &format_arg),
+        CLI_END,
     };
     int pr = cli_setup_parse(&a, &setup, curve_usage, opts);
     if (pr >= 0)

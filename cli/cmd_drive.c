@@ -60,11 +60,11 @@ int cmd_compare_drive(int argc, char **argv)
     cli_args_init(&a, argc, argv, "drawbar compare-drive");
     cli_setup_init(&setup);
     const cli_opt opts[] = {
-        {"--points", &points_arg},
-        {"--plot", &plot_arg},
-        {"--format", &format_arg},
-        {"--speed", &speed_arg},
-        {NULL, NULL},
+        CLI_VALUE("--points", &points_arg),
+        CLI_VALUE("--plot", &plot_arg),
+        CLI_VALUE("--format", &format_arg),
+        CLI_VALUE("--speed", &speed_arg),
+        CLI_END,
     };
     int pr = cli_setup_parse(&a, &setup, drive_usage, opts);
     if (pr >= 0)

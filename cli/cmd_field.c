@@ -605,18 +605,18 @@ int cmd_field(int argc, char **argv)
     cli_setup_init(&setup);
 
     const cli_opt opts[] = {
-        {"--pull", &pull_arg},
-        {"--implement", &impl_arg},
-        {"--gear", &gear_arg},
-        {"--engine-speed", &engine_arg},
-        {"--speed", &speed_arg},
-        {"--working-width", &width_arg},
-        {"--best", &best_arg},
-        {"--format", &format_arg},
-        {"--output", &output_arg},
-        {"--plot", &plot_arg},
-        {"--engine", &engine_file},
-        {NULL, NULL},
+        CLI_VALUE("--pull", &pull_arg),
+        CLI_VALUE("--implement", &impl_arg),
+        CLI_VALUE("--gear", &gear_arg),
+        CLI_VALUE("--engine-speed", &engine_arg),
+        CLI_VALUE("--speed", &speed_arg),
+        CLI_VALUE("--working-width", &width_arg),
+        CLI_VALUE("--best", &best_arg),
+        CLI_VALUE("--format", &format_arg),
+        CLI_VALUE("--output", &output_arg),
+        CLI_VALUE("--plot", &plot_arg),
+        CLI_VALUE("--engine", &engine_file),
+        CLI_END,
     };
     int pr = cli_setup_parse(&a, &setup, field_usage, opts);
     if (pr >= 0)

@@ -41,11 +41,11 @@ int cmd_solve(int argc, char **argv)
     cli_setup_init(&setup);
 
     const cli_opt opts[] = {
-        {"--pull", &pull_arg},
-        {"--format", &format_arg},
-        {"--engine-speed", &engine_arg},
-        {"--speed", &speed_arg},
-        {NULL, NULL},
+        CLI_VALUE("--pull", &pull_arg),
+        CLI_VALUE("--format", &format_arg),
+        CLI_VALUE("--engine-speed", &engine_arg),
+        CLI_VALUE("--speed", &speed_arg),
+        CLI_END,
     };
     int pr = cli_setup_parse(&a, &setup, solve_usage, opts);
     if (pr >= 0)

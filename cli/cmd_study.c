@@ -28,9 +28,6 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "cmd_study.h"
 #include "commands.h"
@@ -86,15 +83,6 @@ static const char study_usage[] =
     "5 an output file cannot be written.  A configuration without an\n"
     "equilibrium is kept in sweep.csv with its status.\n";
 
-/* Default ranges of the thesis parameters (MODEL.md section 7). */
-static const struct {
-    const char *name;
-    double min, max;
-} thesis_ranges[] = {
-    {"K_M", 0.3, 0.8}, {"B", 2.5, 3.5}, {"K_W", 0.7, 1.0},
-    {"L", 0.0, 0.07},  {"h", 0.3, 0.7},
-};
-
 static const char *const eff_names[3] = {"eta_T", "eta_S", "eta_M"};
 static const char *const eff_labels[3] = {"#gy#dT#u", "#gy#dS#u", "#gy#dM#u"};
 
@@ -142,13 +130,8 @@ static int parse_vary(const char *text, long levels, drawbar_study_param *sp,
     strcpy(sp->name, buf);
     sp->levels = (int)levels;
     if (!eq) {
-        for (size_t i = 0; i < sizeof thesis_ranges / sizeof thesis_ranges[0]; i++) {
-            if (strcmp(thesis_ranges[i].name, buf) == 0) {
-                sp->min = thesis_ranges[i].min;
-                sp->max = thesis_ranges[i].max;
-                return 0;
-            }
-        }
+        if (drawbar_study_default_range(buf, &sp->min, &sp->max) == DRAWBAR_OK)
+            return 0;
         snprintf(err, errlen, "%s: give a range, e.g. %s=MIN:MAX:N (only K_M, "
                  "B, K_W, L, h have default ranges)", buf, buf);
         return -1;
@@ -265,12 +248,18 @@ static int open_out(outdir *od, const char *name, cli_outfile *o)
                             sizeof od->err);
 }
 
+/* Note a file written into the directory, for the summary. */
+static void add_file(outdir *od, const char *name)
+{
+    if (od->nfiles < 16)
+        snprintf(od->files[od->nfiles++], sizeof od->files[0], "%s", name);
+}
+
 static int commit_out(outdir *od, const char *name, cli_outfile *o)
 {
     if (cli_outfile_commit(o, od->err, sizeof od->err) != 0)
         return -1;
-    if (od->nfiles < 16)
-        snprintf(od->files[od->nfiles++], sizeof od->files[0], "%s", name);
+    add_file(od, name);
     return 0;
 }
 
@@ -302,61 +291,75 @@ static void sweep_rows(FILE *f, const drawbar_study_spec *spec,
     }
 }
 
-static int write_sweep(outdir *od, const drawbar_study_spec *spec,
-                       const drawbar_study_result *res)
+enum { SWEEP_CHUNKS = 8, SWEEP_LINE = 8192 };
+
+/* The rows of sweep.csv formatted in SWEEP_CHUNKS memory streams (a fixed
+ * split, whatever the thread count), one task each. */
+typedef struct {
+    const drawbar_study_spec *spec;
+    const drawbar_study_result *res;
+    char *mem[SWEEP_CHUNKS];
+    size_t memlen[SWEEP_CHUNKS];
+    int fail[SWEEP_CHUNKS];
+} sweep_job;
+
+static void sweep_chunk(void *user, int c)
 {
-    enum { CHUNKS = 8, LINE = 8192 };
-    cli_outfile o;
-    if (open_out(od, "sweep.csv", &o) != 0)
-        return -1;
-    /* The rows are formatted in parallel into CHUNKS memory streams (a
-     * fixed split, whatever the thread count) and written in order. */
-    char *mem[CHUNKS] = {NULL};
-    size_t memlen[CHUNKS] = {0};
-    int fail = 0;
-    char head[LINE];
-    FILE *h = fmemopen(head, sizeof head, "w");
-    if (!h) {
-        cli_outfile_abort(&o);
-        snprintf(od->err, sizeof od->err, "out of memory");
-        return -1;
+    sweep_job *j = user;
+    char buf[SWEEP_LINE];
+    FILE *line = fmemopen(buf, sizeof buf, "w");
+    FILE *m = open_memstream(&j->mem[c], &j->memlen[c]);
+    if (!line || !m) {
+        j->fail[c] = 1;
+    } else {
+        size_t first = j->res->n * (size_t)c / SWEEP_CHUNKS;
+        size_t last = j->res->n * (size_t)(c + 1) / SWEEP_CHUNKS;
+        sweep_rows(m, j->spec, j->res, first, last, line, buf);
     }
+    if (line)
+        fclose(line);
+    if (m)
+        fclose(m);
+}
+
+/* The header line of sweep.csv.  Returns 0 or -1 (out of memory). */
+static int sweep_header(FILE *f, const drawbar_study_spec *spec)
+{
+    char head[SWEEP_LINE];
+    FILE *h = fmemopen(head, sizeof head, "w");
+    if (!h)
+        return -1;
     for (int k = 0; k < spec->nparams; k++)
-        fprintf(o.f, "%s,", spec->params[k].name);
+        fprintf(f, "%s,", spec->params[k].name);
     cli_point_csv_header(h, 0);
     fflush(h);
     long hl = ftell(h);
     if (hl > 0 && head[hl - 1] == '\n')
         hl--;
-    fwrite(head, 1, (size_t)hl, o.f);
-    fputs(",status\n", o.f);
+    fwrite(head, 1, (size_t)hl, f);
+    fputs(",status\n", f);
     fclose(h);
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(spec->threads > 0 ? spec->threads : omp_get_max_threads())
-#endif
-    for (int c = 0; c < CHUNKS; c++) {
-        char buf[LINE];
-        FILE *line = fmemopen(buf, sizeof buf, "w");
-        FILE *m = open_memstream(&mem[c], &memlen[c]);
-        if (!line || !m) {
-#ifdef _OPENMP
-#pragma omp atomic write
-#endif
-            fail = 1;
-        } else {
-            size_t first = res->n * (size_t)c / CHUNKS;
-            size_t last = res->n * (size_t)(c + 1) / CHUNKS;
-            sweep_rows(m, spec, res, first, last, line, buf);
-        }
-        if (line)
-            fclose(line);
-        if (m)
-            fclose(m);
-    }
-    for (int c = 0; c < CHUNKS; c++) {
-        if (!fail && mem[c])
-            fwrite(mem[c], 1, memlen[c], o.f);
-        free(mem[c]);
+    return 0;
+}
+
+static int write_sweep(outdir *od, const drawbar_study_spec *spec,
+                       const drawbar_study_result *res)
+{
+    cli_outfile o;
+    if (open_out(od, "sweep.csv", &o) != 0)
+        return -1;
+    sweep_job j;
+    memset(&j, 0, sizeof j);
+    j.spec = spec;
+    j.res = res;
+    int fail = sweep_header(o.f, spec) != 0;
+    if (!fail)
+        drawbar_parallel_tasks(SWEEP_CHUNKS, spec->threads, sweep_chunk, &j);
+    for (int c = 0; c < SWEEP_CHUNKS; c++) {
+        fail = fail || j.fail[c];
+        if (!fail && j.mem[c])
+            fwrite(j.mem[c], 1, j.memlen[c], o.f);
+        free(j.mem[c]);
     }
     if (fail) {
         cli_outfile_abort(&o);
@@ -385,7 +388,7 @@ static int write_sensitivity(outdir *od, const drawbar_study_spec *spec,
     return commit_out(od, "sensitivity.csv", &o);
 }
 
-static int write_regression(outdir *od, const double a[3][9], const double *R2)
+static int write_regression(outdir *od, const drawbar_study_regression *rg)
 {
     cli_outfile o;
     if (open_out(od, "regression.csv", &o) != 0)
@@ -394,10 +397,32 @@ static int write_regression(outdir *od, const double a[3][9], const double *R2)
     for (int e = 0; e < 3; e++) {
         fprintf(o.f, "%s", eff_names[e]);
         for (int j = 0; j < 9; j++)
-            fprintf(o.f, ",%.12g", a[e][j]);
-        fprintf(o.f, ",%.10g\n", R2[e]);
+            fprintf(o.f, ",%.12g", rg->a[e][j]);
+        fprintf(o.f, ",%.10g\n", rg->R2[e]);
     }
     return commit_out(od, "regression.csv", &o);
+}
+
+static int write_kmopt(outdir *od, const char *const reg[3],
+                       const drawbar_study_optimum *opt)
+{
+    cli_outfile o;
+    if (open_out(od, "kmopt.csv", &o) != 0)
+        return -1;
+    fprintf(o.f, "%s,%s,%s_opt_regression,%s_opt_model,eta_T_opt_model\n",
+            reg[2], reg[1], reg[0], reg[0]);
+    for (size_t i = 0; i < opt->nc; i++)
+        for (size_t j = 0; j < opt->nb; j++) {
+            size_t q = i * opt->nb + j;
+            fprintf(o.f, "%.10g,%.10g,%.10g,", opt->C[i], opt->B[j],
+                    opt->x_regression[q]);
+            if (opt->status[q] == DRAWBAR_OK)
+                fprintf(o.f, "%.10g,%.10g\n", opt->x_model[q],
+                        opt->eta_model[q]);
+            else
+                fputs(",\n", o.f);
+        }
+    return commit_out(od, "kmopt.csv", &o);
 }
 
 /* ---- the study ----------------------------------------------------------- */
@@ -405,577 +430,545 @@ static int write_regression(outdir *od, const double a[3][9], const double *R2)
 typedef struct {
     const char *pull_arg, *levels_arg, *regressors_arg, *kmopt_arg;
     const char *gradient_arg, *delta_arg, *threads_arg, *out_arg, *format_arg;
-    const char *vary[DRAWBAR_STUDY_MAX_PARAMS + 1];
+    const char *vary[DRAWBAR_STUDY_MAX_PARAMS];
     int nvary;
     int no_plots, quiet;
 } study_args;
 
-static int find_varied(const drawbar_study_spec *spec, const char *name)
-{
-    for (int k = 0; k < spec->nparams; k++)
-        if (strcmp(spec->params[k].name, name) == 0)
-            return k;
-    return -1;
-}
+/* Everything a study run parses, computes and writes. */
+typedef struct {
+    cli_args a;
+    cli_setup setup;
+    study_args sa;
+    drawbar_study_spec spec;
+    long kmopt_levels;
+    const char *ext;          /* figure format */
+    char regbuf[3][32];       /* the regressors A, B, C */
+    const char *reg[3];
+    int reg_k[3];             /* their indices in spec.params */
+    int do_regression;        /* all three are varied */
+    outdir od;
+    drawbar_study_result res;
+    drawbar_cosine_summary cs[3 * DRAWBAR_STUDY_MAX_PARAMS];
+    int have_cos;
+    drawbar_study_regression rg;
+    int have_reg;
+    drawbar_study_optimum opt;
+    int have_kmopt;
+    drawbar_study_layout layout[DRAWBAR_STUDY_LAYOUTS];
+    int have_layouts;
+    char title[600];
+    double t_start, t_sweep, t_end;
+    int finished;             /* the run got to its summary */
+} study;
 
 static void fmt_kn(char *buf, size_t len, double F)
 {
     snprintf(buf, len, "%.4g kN", F * 1e-3);
 }
 
-int cli_study_run(int argc, char **argv, FILE *out)
+static int parse_study_args(study *S)
 {
-    double t_start = now_seconds();
-    cli_args a;
-    cli_setup setup;
-    study_args sa;
-    memset(&sa, 0, sizeof sa);
-    cli_args_init(&a, argc, argv, "drawbar study");
-    cli_setup_init(&setup);
+    study_args *sa = &S->sa;
+    const cli_opt opts[] = {
+        CLI_FLAG("--no-plots", &sa->no_plots),
+        CLI_FLAG("--quiet", &sa->quiet),
+        CLI_LIST("--vary", sa->vary, &sa->nvary, DRAWBAR_STUDY_MAX_PARAMS,
+                 "--vary: at most %d parameters"),
+        CLI_VALUE("--pull", &sa->pull_arg),
+        CLI_VALUE("--levels", &sa->levels_arg),
+        CLI_VALUE("--regressors", &sa->regressors_arg),
+        CLI_VALUE("--kmopt-levels", &sa->kmopt_arg),
+        CLI_VALUE("--gradient", &sa->gradient_arg),
+        CLI_VALUE("--delta", &sa->delta_arg),
+        CLI_VALUE("--threads", &sa->threads_arg),
+        CLI_VALUE("--out", &sa->out_arg),
+        CLI_VALUE("--plot-format", &sa->format_arg),
+        CLI_END,
+    };
+    return cli_setup_parse(&S->a, &S->setup, study_usage, opts);
+}
 
-    while (cli_args_next(&a)) {
-        int r = cli_setup_option(&setup, &a);
-        if (r < 0)
-            return CLI_EXIT_USAGE;
-        if (r > 0)
-            continue;
-        const char **slot = NULL;
-        if (cli_args_is(&a, "--help") || cli_args_is(&a, "-h")) {
-            if (cli_args_flag(&a))
-                return CLI_EXIT_USAGE;
-            printf(study_usage, cli_setup_help);
-            return cli_finish_stdout(CLI_EXIT_OK);
-        } else if (cli_args_is(&a, "--no-plots")) {
-            if (cli_args_flag(&a))
-                return CLI_EXIT_USAGE;
-            sa.no_plots = 1;
-            continue;
-        } else if (cli_args_is(&a, "--quiet")) {
-            if (cli_args_flag(&a))
-                return CLI_EXIT_USAGE;
-            sa.quiet = 1;
-            continue;
-        } else if (cli_args_is(&a, "--vary")) {
-            if (sa.nvary >= DRAWBAR_STUDY_MAX_PARAMS)
-                return cli_usage_error(&a, "--vary: at most %d parameters",
-                                       DRAWBAR_STUDY_MAX_PARAMS);
-            slot = &sa.vary[sa.nvary++];
-        } else if (cli_args_is(&a, "--pull"))
-            slot = &sa.pull_arg;
-        else if (cli_args_is(&a, "--levels"))
-            slot = &sa.levels_arg;
-        else if (cli_args_is(&a, "--regressors"))
-            slot = &sa.regressors_arg;
-        else if (cli_args_is(&a, "--kmopt-levels"))
-            slot = &sa.kmopt_arg;
-        else if (cli_args_is(&a, "--gradient"))
-            slot = &sa.gradient_arg;
-        else if (cli_args_is(&a, "--delta"))
-            slot = &sa.delta_arg;
-        else if (cli_args_is(&a, "--threads"))
-            slot = &sa.threads_arg;
-        else if (cli_args_is(&a, "--out"))
-            slot = &sa.out_arg;
-        else if (cli_args_is(&a, "--plot-format"))
-            slot = &sa.format_arg;
-        else
-            return cli_args_unknown(&a);
-        if (!(*slot = cli_args_value(&a)))
-            return CLI_EXIT_USAGE;
-    }
-
-    drawbar_study_spec spec;
-    drawbar_study_default(&spec);
+/* --levels, --kmopt-levels, --threads and --vary into the spec. */
+static int parse_grid(study *S)
+{
+    cli_args *a = &S->a;
+    drawbar_study_spec *spec = &S->spec;
+    long levels = 8, threads = 0;
     char err[1024];
+    if (S->sa.levels_arg) {
+        strcpy(a->name, "--levels");
+        if (cli_args_int(a, S->sa.levels_arg, 2, DRAWBAR_STUDY_MAX_LEVELS,
+                         &levels))
+            return CLI_EXIT_USAGE;
+        for (int k = 0; k < spec->nparams; k++)
+            spec->params[k].levels = (int)levels;
+    }
+    if (S->sa.kmopt_arg) {
+        strcpy(a->name, "--kmopt-levels");
+        if (cli_args_int(a, S->sa.kmopt_arg, 2, 1000, &S->kmopt_levels))
+            return CLI_EXIT_USAGE;
+    }
+    if (S->sa.threads_arg) {
+        strcpy(a->name, "--threads");
+        if (cli_args_int(a, S->sa.threads_arg, 1, 1024, &threads))
+            return CLI_EXIT_USAGE;
+        spec->threads = (int)threads;
+    }
+    if (S->sa.nvary > 0) {
+        spec->nparams = S->sa.nvary;
+        for (int k = 0; k < S->sa.nvary; k++)
+            if (parse_vary(S->sa.vary[k], levels, &spec->params[k], err,
+                           sizeof err))
+                return cli_usage_error(a, "--vary: %s", err);
+    }
+    return -1;
+}
 
-    long levels = 8, kmopt_levels = 0, threads = 0;
-    if (sa.levels_arg) {
-        strcpy(a.name, "--levels");
-        if (cli_args_int(&a, sa.levels_arg, 2, DRAWBAR_STUDY_MAX_LEVELS, &levels))
-            return CLI_EXIT_USAGE;
-        for (int k = 0; k < spec.nparams; k++)
-            spec.params[k].levels = (int)levels;
-    }
-    if (sa.kmopt_arg) {
-        strcpy(a.name, "--kmopt-levels");
-        if (cli_args_int(&a, sa.kmopt_arg, 2, 1000, &kmopt_levels))
-            return CLI_EXIT_USAGE;
-    }
-    if (sa.threads_arg) {
-        strcpy(a.name, "--threads");
-        if (cli_args_int(&a, sa.threads_arg, 1, 1024, &threads))
-            return CLI_EXIT_USAGE;
-        spec.threads = (int)threads;
-    }
-    if (sa.nvary > 0) {
-        spec.nparams = sa.nvary;
-        for (int k = 0; k < sa.nvary; k++)
-            if (parse_vary(sa.vary[k], levels, &spec.params[k], err, sizeof err))
-                return cli_usage_error(&a, "--vary: %s", err);
-    }
-    if (sa.gradient_arg) {
-        if (strcmp(sa.gradient_arg, "implicit") == 0)
-            spec.gradient = DRAWBAR_GRADIENT_IMPLICIT;
-        else if (strcmp(sa.gradient_arg, "central") == 0)
-            spec.gradient = DRAWBAR_GRADIENT_CENTRAL;
+/* --gradient, --delta and --plot-format. */
+static int parse_method(study *S)
+{
+    const study_args *sa = &S->sa;
+    if (sa->gradient_arg) {
+        if (strcmp(sa->gradient_arg, "implicit") == 0)
+            S->spec.gradient = DRAWBAR_GRADIENT_IMPLICIT;
+        else if (strcmp(sa->gradient_arg, "central") == 0)
+            S->spec.gradient = DRAWBAR_GRADIENT_CENTRAL;
         else
-            return cli_usage_error(&a, "--gradient: '%s' is not one of "
-                                   "implicit, central", sa.gradient_arg);
+            return cli_usage_error(&S->a, "--gradient: '%s' is not one of "
+                                   "implicit, central", sa->gradient_arg);
     }
-    if (sa.delta_arg) {
+    if (sa->delta_arg) {
         char *end;
         errno = 0;
-        spec.delta = strtod(sa.delta_arg, &end);
-        if (end == sa.delta_arg || *end || errno || !(spec.delta > 0.0)
-            || !(spec.delta <= 0.1))
-            return cli_usage_error(&a, "--delta: '%s' is not a number in "
-                                   "(0, 0.1]", sa.delta_arg);
+        double d = strtod(sa->delta_arg, &end);
+        S->spec.delta = d;
+        if (end == sa->delta_arg || *end || errno || !(d > 0.0) || !(d <= 0.1))
+            return cli_usage_error(&S->a, "--delta: '%s' is not a number in "
+                                   "(0, 0.1]", sa->delta_arg);
     }
-    const char *ext = "svg";
-    if (sa.format_arg) {
-        if (strcmp(sa.format_arg, "svg") && strcmp(sa.format_arg, "png")
-            && strcmp(sa.format_arg, "pdf"))
-            return cli_usage_error(&a, "--plot-format: '%s' is not one of svg, "
-                                   "png, pdf", sa.format_arg);
-        ext = sa.format_arg;
+    S->ext = "svg";
+    if (sa->format_arg) {
+        if (strcmp(sa->format_arg, "svg") && strcmp(sa->format_arg, "png")
+            && strcmp(sa->format_arg, "pdf"))
+            return cli_usage_error(&S->a, "--plot-format: '%s' is not one of "
+                                   "svg, png, pdf", sa->format_arg);
+        S->ext = sa->format_arg;
     }
-    /* Regressors A, B, C (default: the thesis's K_M, L, K_W). */
-    char regbuf[3][32] = {"K_M", "L", "K_W"};
-    if (sa.regressors_arg) {
-        const char *s = sa.regressors_arg;
-        for (int j = 0; j < 3; j++) {
-            const char *c = strchr(s, ',');
-            size_t len = c ? (size_t)(c - s) : strlen(s);
-            if ((j < 2 && !c) || (j == 2 && c) || len == 0 || len >= 32)
-                return cli_usage_error(&a, "--regressors: '%s' is not three "
-                                       "names A,B,C", sa.regressors_arg);
-            memcpy(regbuf[j], s, len);
-            regbuf[j][len] = '\0';
-            s = c ? c + 1 : s;
-        }
-        if (!strcmp(regbuf[0], regbuf[1]) || !strcmp(regbuf[0], regbuf[2])
-            || !strcmp(regbuf[1], regbuf[2]))
-            return cli_usage_error(&a, "--regressors: give three different "
-                                   "parameters");
-    }
-    const char *reg[3] = {regbuf[0], regbuf[1], regbuf[2]};
-    int reg_k[3];
-    int do_regression = 1;
-    for (int j = 0; j < 3; j++) {
-        reg_k[j] = find_varied(&spec, reg[j]);
-        if (reg_k[j] < 0) {
-            if (sa.regressors_arg)
-                return cli_usage_error(&a, "--regressors: %s is not varied "
-                                       "(add --vary %s=MIN:MAX:N)", reg[j],
-                                       reg[j]);
-            do_regression = 0; /* the default regressors are not all varied */
-        }
-    }
-    if (do_regression && (spec.params[reg_k[0]].levels < 3
-                          || spec.params[reg_k[1]].levels < 3))
-        return cli_usage_error(&a, "--regressors: %s and %s enter squared: "
-                               "vary them on at least 3 levels", reg[0], reg[1]);
+    return -1;
+}
 
-    int status = cli_setup_load(&setup);
+/* --regressors A,B,C into S->regbuf (default: the thesis's K_M, L, K_W). */
+static int parse_regressor_names(study *S)
+{
+    static const char *const def[3] = {"K_M", "L", "K_W"};
+    const char *arg = S->sa.regressors_arg;
+    for (int j = 0; j < 3; j++)
+        strcpy(S->regbuf[j], def[j]);
+    if (!arg)
+        return -1;
+    const char *s = arg;
+    for (int j = 0; j < 3; j++) {
+        const char *c = strchr(s, ',');
+        size_t len = c ? (size_t)(c - s) : strlen(s);
+        if ((j < 2 && !c) || (j == 2 && c) || len == 0 || len >= 32)
+            return cli_usage_error(&S->a, "--regressors: '%s' is not three "
+                                   "names A,B,C", arg);
+        memcpy(S->regbuf[j], s, len);
+        S->regbuf[j][len] = '\0';
+        s = c ? c + 1 : s;
+    }
+    if (!strcmp(S->regbuf[0], S->regbuf[1])
+        || !strcmp(S->regbuf[0], S->regbuf[2])
+        || !strcmp(S->regbuf[1], S->regbuf[2]))
+        return cli_usage_error(&S->a, "--regressors: give three different "
+                               "parameters");
+    return -1;
+}
+
+/* The regressors among the varied parameters. */
+static int find_regressors(study *S)
+{
+    int pr = parse_regressor_names(S);
+    if (pr >= 0)
+        return pr;
+    S->do_regression = 1;
+    for (int j = 0; j < 3; j++) {
+        S->reg[j] = S->regbuf[j];
+        S->reg_k[j] = drawbar_study_param_index(&S->spec, S->reg[j]);
+        if (S->reg_k[j] < 0) {
+            if (S->sa.regressors_arg)
+                return cli_usage_error(&S->a, "--regressors: %s is not varied "
+                                       "(add --vary %s=MIN:MAX:N)", S->reg[j],
+                                       S->reg[j]);
+            S->do_regression = 0; /* the default regressors are not all varied */
+        }
+    }
+    if (S->do_regression && (S->spec.params[S->reg_k[0]].levels < 3
+                             || S->spec.params[S->reg_k[1]].levels < 3))
+        return cli_usage_error(&S->a, "--regressors: %s and %s enter squared: "
+                               "vary them on at least 3 levels", S->reg[0],
+                               S->reg[1]);
+    return -1;
+}
+
+/* Load the tractor and soils, --pull, and check the spec. */
+static int load_inputs(study *S)
+{
+    char err[1024];
+    int status = cli_setup_load(&S->setup);
     if (status != CLI_EXIT_OK)
         return status;
-    spec.tractor = setup.tractor;
-    spec.soil_front = setup.soil_front;
-    spec.soil_rear = setup.soil_rear;
-    if (sa.pull_arg && strcmp(sa.pull_arg, "sweet") == 0) {
-        spec.pull_sweet = 1;
-    } else if (sa.pull_arg) {
-        if (cli_parse_pull(sa.pull_arg, spec.tractor.W, &spec.F_DP, err,
+    drawbar_study_spec *spec = &S->spec;
+    spec->tractor = S->setup.tractor;
+    spec->soil_front = S->setup.soil_front;
+    spec->soil_rear = S->setup.soil_rear;
+    const char *pull = S->sa.pull_arg;
+    if (pull && strcmp(pull, "sweet") == 0) {
+        spec->pull_sweet = 1;
+    } else if (pull) {
+        if (cli_parse_pull(pull, spec->tractor.W, &spec->F_DP, err,
                            sizeof err) != 0)
-            return cli_usage_error(&a, "--pull: %s", err);
-        if (!(spec.F_DP > 0.0))
-            return cli_usage_error(&a, "--pull: must be positive (eta_S is "
+            return cli_usage_error(&S->a, "--pull: %s", err);
+        if (!(spec->F_DP > 0.0))
+            return cli_usage_error(&S->a, "--pull: must be positive (eta_S is "
                                    "undefined at zero pull)");
     }
-    int rc = drawbar_study_check(&spec, err, sizeof err);
-    if (rc != DRAWBAR_OK)
-        return cli_usage_error(&a, "%s", err);
+    if (drawbar_study_check(spec, err, sizeof err) != DRAWBAR_OK)
+        return cli_usage_error(&S->a, "%s", err);
+    return -1;
+}
 
-    /* The output directory. */
-    outdir od;
-    memset(&od, 0, sizeof od);
-    od.dir = sa.out_arg ? sa.out_arg : "study";
-    if (mkdir(od.dir, 0777) != 0 && errno != EEXIST) {
-        cli_error_msg("cannot create the directory '%s': %s", od.dir,
+/* Create the output directory and check the figure format's driver. */
+static int prepare_output(study *S)
+{
+    outdir *od = &S->od;
+    od->dir = S->sa.out_arg ? S->sa.out_arg : "study";
+    if (mkdir(od->dir, 0777) != 0 && errno != EEXIST) {
+        cli_error_msg("cannot create the directory '%s': %s", od->dir,
                       strerror(errno));
         return CLI_EXIT_WRITE;
     }
     struct stat st;
-    if (stat(od.dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        cli_error_msg("'%s' is not a directory", od.dir);
+    if (stat(od->dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        cli_error_msg("'%s' is not a directory", od->dir);
         return CLI_EXIT_WRITE;
     }
-    if (!sa.no_plots) {
+    if (!S->sa.no_plots) {
         char probe[64];
-        snprintf(probe, sizeof probe, "x.%s", ext);
+        snprintf(probe, sizeof probe, "x.%s", S->ext);
         if (!cli_plot_device(probe)) {
             cli_error_msg("no PLplot driver for %s figures is installed "
-                          "(use --plot-format or --no-plots)", ext);
+                          "(use --plot-format or --no-plots)", S->ext);
             return CLI_EXIT_USAGE;
         }
     }
+    return -1;
+}
 
-    /* ---- sweep and gradients ---- */
-    progress_state ps = {-1};
-    if (!sa.quiet && isatty(STDERR_FILENO)) {
-        spec.progress = progress_bar;
-        spec.progress_user = &ps;
-    }
-    drawbar_study_result res;
-    memset(&res, 0, sizeof res);
-    rc = drawbar_study_run(&spec, &res);
-    if (rc != DRAWBAR_OK)
-        return cli_status_exit(rc, "study");
-    int np = spec.nparams;
-    double t_sweep = now_seconds();
+/* Parse, load and prepare: -1 to go on, else the exit status. */
+static int study_prepare(study *S, int argc, char **argv)
+{
+    cli_args_init(&S->a, argc, argv, "drawbar study");
+    cli_setup_init(&S->setup);
+    drawbar_study_default(&S->spec);
+    int pr = parse_study_args(S);
+    if (pr < 0)
+        pr = parse_grid(S);
+    if (pr < 0)
+        pr = parse_method(S);
+    if (pr < 0)
+        pr = find_regressors(S);
+    if (pr < 0)
+        pr = load_inputs(S);
+    if (pr < 0)
+        pr = prepare_output(S);
+    return pr;
+}
 
-    status = CLI_EXIT_OK;
-    if (write_sweep(&od, &spec, &res) != 0) {
-        cli_error_msg("%s", od.err);
-        drawbar_study_result_free(&res);
-        return CLI_EXIT_WRITE;
-    }
-
-    /* ---- direction cosines ---- */
-    drawbar_cosine_summary cs[3 * DRAWBAR_STUDY_MAX_PARAMS];
-    int have_cos = 0;
-    if (res.grad && drawbar_study_cosines(&res, cs) == DRAWBAR_OK) {
-        have_cos = 1;
-        if (write_sensitivity(&od, &spec, cs) != 0) {
-            cli_error_msg("%s", od.err);
-            drawbar_study_result_free(&res);
+/* The direction cosines and sensitivity.csv. */
+static int study_cosines(study *S)
+{
+    if (S->res.grad && drawbar_study_cosines(&S->res, S->cs) == DRAWBAR_OK) {
+        S->have_cos = 1;
+        if (write_sensitivity(&S->od, &S->spec, S->cs) != 0) {
+            cli_error_msg("%s", S->od.err);
             return CLI_EXIT_WRITE;
         }
+        return CLI_EXIT_OK;
+    }
+    cli_error_msg("study: no gradient could be computed: "
+                  "sensitivity.csv not written");
+    return CLI_EXIT_NOCONV;
+}
+
+/* The regression (3.1) and regression.csv. */
+static int study_regression(study *S)
+{
+    if (!S->do_regression)
+        return CLI_EXIT_OK;
+    int rc = drawbar_study_regress(&S->res, S->reg_k, &S->rg);
+    if (rc == DRAWBAR_ENOMEM) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    if (rc != DRAWBAR_OK) {
+        cli_error_msg("study: the regression (3.1) failed: the regressors %s, "
+                      "%s, %s do not vary enough", S->reg[0], S->reg[1],
+                      S->reg[2]);
+        return CLI_EXIT_NOCONV;
+    }
+    S->have_reg = 1;
+    if (write_regression(&S->od, &S->rg) != 0) {
+        cli_error_msg("%s", S->od.err);
+        return CLI_EXIT_WRITE;
+    }
+    return CLI_EXIT_OK;
+}
+
+/* The optimum of A over the (C, B) grid, (3.2) against the full model,
+ * kmopt.csv, and the thesis's two layouts. */
+static int study_optimum(study *S)
+{
+    int rc = drawbar_study_optimum_grid(&S->spec, S->reg_k, S->rg.a[0],
+                                        (int)S->kmopt_levels, &S->opt);
+    if (rc == DRAWBAR_ENOMEM && !S->opt.C) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    if (rc != DRAWBAR_OK) {
+        cli_error_msg("study: optimum over %s: %s", S->reg[0],
+                      drawbar_strerror(rc));
+        return CLI_EXIT_NOCONV;
+    }
+    S->have_layouts = drawbar_study_layouts(&S->spec, S->reg_k, S->rg.a[0],
+                                            S->layout) == DRAWBAR_OK;
+    if (write_kmopt(&S->od, S->reg, &S->opt) != 0) {
+        cli_error_msg("%s", S->od.err);
+        return CLI_EXIT_WRITE;
+    }
+    S->have_kmopt = 1;
+    return CLI_EXIT_OK;
+}
+
+/* The path of figure BASE.EXT in the output directory into path and name. */
+static void figure_path(const study *S, const char *base, char *name,
+                        size_t nlen, char *path, size_t plen)
+{
+    int n = snprintf(name, nlen, "%s.%s", base, S->ext);
+    if (n < 0 || (size_t)n >= nlen || join(path, plen, S->od.dir, name) != 0)
+        path[0] = '\0'; /* cannot happen: the names are short */
+}
+
+static int plot_surfaces(study *S, char *perr, size_t errlen)
+{
+    char path[CLI_OUTFILE_PATH_MAX], name[64], base[64];
+    const drawbar_study_param *pA = &S->spec.params[S->reg_k[0]];
+    const drawbar_study_param *pB = &S->spec.params[S->reg_k[1]];
+    const drawbar_study_param *pC = &S->spec.params[S->reg_k[2]];
+    /* at most 12 panels of C: spread over its range */
+    int ncl = pC->levels > 12 ? 12 : pC->levels;
+    double cl[12];
+    drawbar_study_linspace(pC, ncl, cl);
+    for (int e = 0; e < 3; e++) {
+        snprintf(base, sizeof base, "surface_%s", eff_names[e]);
+        figure_path(S, base, name, sizeof name, path, sizeof path);
+        if (cli_plot_surface(path, eff_labels[e], S->rg.a[e], S->rg.a[0],
+                             S->reg, pA->min, pA->max, pB->min, pB->max, cl,
+                             ncl, S->title, perr, errlen))
+            return -1;
+        add_file(&S->od, name);
+    }
+    return 0;
+}
+
+static int plot_scatter(study *S, char *perr, size_t errlen)
+{
+    char path[CLI_OUTFILE_PATH_MAX], name[64];
+    figure_path(S, "scatter", name, sizeof name, path, sizeof path);
+    const drawbar_study_regression *rg = &S->rg;
+    const double *mm[3] = {rg->eta[0], rg->eta[1], rg->eta[2]};
+    const double *ff[3] = {rg->fit[0], rg->fit[1], rg->fit[2]};
+    const int *uu[3] = {rg->use[0], rg->use[1], rg->use[2]};
+    if (cli_plot_scatter(path, mm, ff, uu, rg->n, rg->R2, S->title, perr,
+                         errlen))
+        return -1;
+    add_file(&S->od, name);
+    return 0;
+}
+
+static int study_figures(study *S)
+{
+    char path[CLI_OUTFILE_PATH_MAX], name[64], perr[1024];
+    const char *names[DRAWBAR_STUDY_MAX_PARAMS];
+    for (int k = 0; k < S->spec.nparams; k++)
+        names[k] = S->spec.params[k].name;
+    int bad = 0;
+    if (S->have_cos) {
+        figure_path(S, "cosines", name, sizeof name, path, sizeof path);
+        bad = cli_plot_cosines(path, names, S->spec.nparams, S->cs, S->title,
+                               perr, sizeof perr) != 0;
+        if (!bad)
+            add_file(&S->od, name);
+    }
+    if (S->have_reg && !bad)
+        bad = plot_surfaces(S, perr, sizeof perr) != 0
+              || plot_scatter(S, perr, sizeof perr) != 0;
+    if (bad) {
+        cli_error_msg("%s", perr);
+        return CLI_EXIT_WRITE;
+    }
+    return CLI_EXIT_OK;
+}
+
+/* ---- the summary --------------------------------------------------------- */
+
+static void summary_sweep(FILE *out, const study *S)
+{
+    const drawbar_study_spec *spec = &S->spec;
+    drawbar_study_stats st;
+    drawbar_study_summarise(&S->res, &st);
+    char fb[64];
+    fprintf(out, "drawbar study: %s\n", S->title);
+    if (spec->pull_sweet) {
+        fprintf(out, "  pull: each configuration at its own sweet spot\n");
     } else {
-        cli_error_msg("study: no gradient could be computed: "
-                      "sensitivity.csv not written");
-        status = CLI_EXIT_NOCONV;
+        fmt_kn(fb, sizeof fb, spec->F_DP);
+        fprintf(out, "  pull: F_DP = %s (F_DP/W = %.4f for the base "
+                "tractor)\n", fb, spec->F_DP / spec->tractor.W);
     }
+    fprintf(out, "  varied:");
+    for (int k = 0; k < spec->nparams; k++)
+        fprintf(out, "%s %s %.6g..%.6g (%d)", k ? "," : "",
+                spec->params[k].name, spec->params[k].min,
+                spec->params[k].max, spec->params[k].levels);
+    fprintf(out, "\n");
+    fprintf(out, "  configurations: %zu, solved %zu", S->res.n, S->res.n_ok);
+    if (st.n_noequil)
+        fprintf(out, ", no equilibrium %zu", st.n_noequil);
+    if (st.n_failed)
+        fprintf(out, ", failed %zu", st.n_failed);
+    fprintf(out, "; largest residual %.2g (relative to W)\n",
+            S->res.max_residual);
+    if (S->res.n_ok) {
+        for (int e = 0; e < 3; e++)
+            fprintf(out, "  %-6s %.2f .. %.2f %%\n", eff_names[e],
+                    100.0 * st.eta_min[e], 100.0 * st.eta_max[e]);
+    }
+}
 
-    /* ---- regression (3.1) ---- */
-    double coef[3][9], R2[3] = {NAN, NAN, NAN};
-    double *col[3] = {NULL, NULL, NULL}, *y[3] = {NULL, NULL, NULL};
-    double *fit[3] = {NULL, NULL, NULL};
-    int *use[3] = {NULL, NULL, NULL};
-    int have_reg = 0;
-    size_t n = res.n;
-    if (do_regression) {
-        int okm = 1;
-        for (int j = 0; j < 3; j++) {
-            col[j] = malloc(n * sizeof *col[j]);
-            y[j] = malloc(n * sizeof *y[j]);
-            fit[j] = malloc(n * sizeof *fit[j]);
-            use[j] = malloc(n * sizeof *use[j]);
-            okm = okm && col[j] && y[j] && fit[j] && use[j];
-        }
-        if (okm) {
-            for (size_t i = 0; i < n; i++) {
-                const drawbar_point *p = &res.points[i];
-                for (int j = 0; j < 3; j++)
-                    col[j][i] = res.x[i * (size_t)np + (size_t)reg_k[j]];
-                int ok = res.status[i] == DRAWBAR_OK;
-                y[0][i] = p->eta_T;
-                y[1][i] = p->eta_S;
-                y[2][i] = p->eta_M;
-                use[0][i] = ok;
-                use[1][i] = ok && p->K_P_defined;
-                use[2][i] = ok;
-            }
-            have_reg = 1;
-            for (int e = 0; e < 3; e++) {
-                int r = drawbar_regression_fit(n, col[0], col[1], col[2], y[e],
-                                               use[e], coef[e], &R2[e]);
-                if (r != DRAWBAR_OK) {
-                    have_reg = 0;
-                    break;
-                }
-                for (size_t i = 0; i < n; i++)
-                    fit[e][i] = drawbar_regression_eval(coef[e], col[0][i],
-                                                        col[1][i], col[2][i]);
-            }
-            if (!have_reg) {
-                cli_error_msg("study: the regression (3.1) failed: the "
-                              "regressors %s, %s, %s do not vary enough",
-                              reg[0], reg[1], reg[2]);
-                status = CLI_EXIT_NOCONV;
-            } else if (write_regression(&od, (const double(*)[9])coef, R2) != 0) {
-                cli_error_msg("%s", od.err);
-                status = CLI_EXIT_WRITE;
-            }
-        } else {
-            cli_error_msg("out of memory");
-            status = CLI_EXIT_INTERNAL;
-        }
-    }
+static void summary_cosines(FILE *out, const study *S)
+{
+    int np = S->spec.nparams;
+    int order[DRAWBAR_STUDY_MAX_PARAMS];
+    for (int k = 0; k < np; k++)
+        order[S->cs[k].rank - 1] = k;
+    fprintf(out, "  most influential on eta_T (median |direction cosine|):");
+    for (int r = 0; r < np && r < 3; r++)
+        fprintf(out, "%s %s (%.3f)", r ? "," : "",
+                S->spec.params[order[r]].name, S->cs[order[r]].influence);
+    fprintf(out, "\n");
+}
 
-    /* ---- optimum of A over the (C, B) grid: (3.2) and the full model ---- */
-    int have_kmopt = 0;
-    size_t nc = 0, nb = 0;
-    double *cv = NULL, *bv = NULL, *xo = NULL, *eo = NULL;
-    int *so = NULL;
-    double corner_model[2] = {NAN, NAN}, corner_eta[2] = {NAN, NAN};
-    int corners = have_reg && !strcmp(reg[1], "L") && !strcmp(reg[2], "K_W");
-    static const double corner_C[2] = {1.0, 0.7}, corner_B[2] = {0.0, 0.03};
-    const drawbar_study_param *pA = have_reg ? &spec.params[reg_k[0]] : NULL;
-    const drawbar_study_param *pB = have_reg ? &spec.params[reg_k[1]] : NULL;
-    const drawbar_study_param *pC = have_reg ? &spec.params[reg_k[2]] : NULL;
-    if (have_reg && status == CLI_EXIT_OK) {
-        drawbar_study_param gc = *pC, gb = *pB;
-        if (kmopt_levels) {
-            gc.levels = (int)kmopt_levels;
-            gb.levels = (int)kmopt_levels;
-        }
-        nc = (size_t)gc.levels;
-        nb = (size_t)gb.levels;
-        cv = malloc(nc * sizeof *cv);
-        bv = malloc(nb * sizeof *bv);
-        xo = malloc((nc * nb + 2) * sizeof *xo);
-        eo = malloc((nc * nb + 2) * sizeof *eo);
-        so = malloc((nc * nb + 2) * sizeof *so);
-        if (cv && bv && xo && eo && so) {
-            for (size_t i = 0; i < nc; i++)
-                cv[i] = drawbar_study_level(&gc, (int)i);
-            for (size_t j = 0; j < nb; j++)
-                bv[j] = drawbar_study_level(&gb, (int)j);
-            rc = drawbar_maximise_eta_grid(&spec.tractor, &spec.soil_front,
-                                           &spec.soil_rear, spec.F_DP,
-                                           spec.pull_sweet, pA->name, pA->min,
-                                           pA->max, pC->name, cv, nc, pB->name,
-                                           bv, nb, spec.threads,
-                                           &spec.options, xo, eo, so);
-            if (rc == DRAWBAR_OK && corners) {
-                /* the two layouts of the summary (2 x 1 "grid" each) */
-                for (int q = 0; q < 2; q++) {
-                    int sq;
-                    drawbar_maximise_eta_grid(&spec.tractor, &spec.soil_front,
-                                              &spec.soil_rear, spec.F_DP,
-                                              spec.pull_sweet, pA->name,
-                                              pA->min, pA->max, pC->name,
-                                              &corner_C[q], 1, pB->name,
-                                              &corner_B[q], 1, spec.threads,
-                                              &spec.options, &corner_model[q],
-                                              &corner_eta[q], &sq);
-                }
-            }
-            if (rc == DRAWBAR_OK) {
-                cli_outfile o;
-                if (open_out(&od, "kmopt.csv", &o) != 0) {
-                    cli_error_msg("%s", od.err);
-                    status = CLI_EXIT_WRITE;
-                } else {
-                    fprintf(o.f, "%s,%s,%s_opt_regression,%s_opt_model,"
-                            "eta_T_opt_model\n", pC->name, pB->name, pA->name,
-                            pA->name);
-                    for (size_t i = 0; i < nc; i++)
-                        for (size_t j = 0; j < nb; j++) {
-                            size_t q = i * nb + j;
-                            fprintf(o.f, "%.10g,%.10g,%.10g,", cv[i], bv[j],
-                                    drawbar_regression_opt(coef[0], bv[j], cv[i]));
-                            if (so[q] == DRAWBAR_OK)
-                                fprintf(o.f, "%.10g,%.10g\n", xo[q], eo[q]);
-                            else
-                                fputs(",\n", o.f);
-                        }
-                    if (commit_out(&od, "kmopt.csv", &o) != 0) {
-                        cli_error_msg("%s", od.err);
-                        status = CLI_EXIT_WRITE;
-                    } else {
-                        have_kmopt = 1;
-                    }
-                }
-            } else {
-                cli_error_msg("study: optimum over %s: %s", pA->name,
-                              drawbar_strerror(rc));
-                status = CLI_EXIT_NOCONV;
-            }
-        } else {
-            cli_error_msg("out of memory");
-            status = CLI_EXIT_INTERNAL;
-        }
+static void summary_regression(FILE *out, const study *S)
+{
+    const char *const *reg = S->reg;
+    fprintf(out, "  regression (3.1): eta = a1 + a2 %s + a3 %s + a4 %s"
+            " + a5 %s^2 + a6 %s^2\n"
+            "                    + a7 %s*%s + a8 %s*%s + a9 %s*%s\n",
+            reg[0], reg[1], reg[2], reg[0], reg[1], reg[0], reg[2],
+            reg[0], reg[1], reg[2], reg[1]);
+    fprintf(out, "    %-6s", "");
+    for (int j = 0; j < 9; j++)
+        fprintf(out, " %10s%d", "a", j + 1);
+    fprintf(out, " %8s\n", "R2");
+    for (int e = 0; e < 3; e++) {
+        fprintf(out, "    %-6s", eff_names[e]);
+        for (int j = 0; j < 9; j++)
+            fprintf(out, " %11.4g", S->rg.a[e][j]);
+        fprintf(out, " %8.5f\n", S->rg.R2[e]);
     }
+}
 
-    /* ---- figures ---- */
-    char title[600];
-    cli_setup_title(&setup, "", title, sizeof title);
-    if (!sa.no_plots && status == CLI_EXIT_OK) {
-        char path[CLI_OUTFILE_PATH_MAX], name[64], perr[1024];
-        const char *names[DRAWBAR_STUDY_MAX_PARAMS];
-        for (int k = 0; k < np; k++)
-            names[k] = spec.params[k].name;
-        int bad = 0;
-        if (have_cos) {
-            snprintf(name, sizeof name, "cosines.%s", ext);
-            join(path, sizeof path, od.dir, name);
-            if (cli_plot_cosines(path, names, np, cs, title, perr, sizeof perr))
-                bad = 1;
-            else if (od.nfiles < 16)
-                snprintf(od.files[od.nfiles++], sizeof od.files[0], "%s", name);
-        }
-        if (have_reg && !bad) {
-            for (int e = 0; e < 3 && !bad; e++) {
-                snprintf(name, sizeof name, "surface_%s.%s", eff_names[e], ext);
-                join(path, sizeof path, od.dir, name);
-                const double *cl = cv ? cv : NULL;
-                double cl_study[DRAWBAR_STUDY_MAX_LEVELS];
-                int ncl = pC->levels;
-                if (!cl || ncl > 12) {
-                    /* at most 12 panels: spread over the range */
-                    if (ncl > 12)
-                        ncl = 12;
-                    drawbar_study_param g = *pC;
-                    g.levels = ncl;
-                    for (int i = 0; i < ncl; i++)
-                        cl_study[i] = drawbar_study_level(&g, i);
-                    cl = cl_study;
-                } else {
-                    for (int i = 0; i < ncl; i++)
-                        cl_study[i] = drawbar_study_level(pC, i);
-                    cl = cl_study;
-                }
-                if (cli_plot_surface(path, eff_labels[e], coef[e], coef[0], reg,
-                                     pA->min, pA->max, pB->min, pB->max, cl,
-                                     ncl, title, perr, sizeof perr))
-                    bad = 1;
-                else if (od.nfiles < 16)
-                    snprintf(od.files[od.nfiles++], sizeof od.files[0], "%s",
-                             name);
-            }
-            if (!bad) {
-                snprintf(name, sizeof name, "scatter.%s", ext);
-                join(path, sizeof path, od.dir, name);
-                const double *mm[3] = {y[0], y[1], y[2]};
-                const double *ff[3] = {fit[0], fit[1], fit[2]};
-                const int *uu[3] = {use[0], use[1], use[2]};
-                if (cli_plot_scatter(path, mm, ff, uu, n, R2, title, perr,
-                                     sizeof perr))
-                    bad = 1;
-                else if (od.nfiles < 16)
-                    snprintf(od.files[od.nfiles++], sizeof od.files[0], "%s",
-                             name);
-            }
-        }
-        if (bad) {
-            cli_error_msg("%s", perr);
-            status = CLI_EXIT_WRITE;
-        }
+static void summary_layouts(FILE *out, const study *S)
+{
+    for (int q = 0; q < DRAWBAR_STUDY_LAYOUTS; q++) {
+        const drawbar_study_layout *l = &S->layout[q];
+        fprintf(out, "  %s_opt at %s (K_W = %g, L = %g): %.4f (3.2), %.4f "
+                "full model (eta_T %.2f %%)\n", S->reg[0], l->name, l->C,
+                l->B, l->x_regression, l->x_model, 100.0 * l->eta_model);
     }
-    double t_end = now_seconds();
+}
 
-    /* ---- summary ---- */
-    if (out && !sa.quiet) {
-        char fb[64];
-        size_t n_noeq = 0, n_other = 0;
-        double lo[3] = {INFINITY, INFINITY, INFINITY};
-        double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-        for (size_t i = 0; i < n; i++) {
-            if (res.status[i] == DRAWBAR_ENOEQUIL)
-                n_noeq++;
-            else if (res.status[i] != DRAWBAR_OK)
-                n_other++;
-            if (res.status[i] != DRAWBAR_OK)
-                continue;
-            const drawbar_point *p = &res.points[i];
-            double v[3] = {p->eta_T, p->eta_S, p->eta_M};
-            for (int e = 0; e < 3; e++) {
-                if (e == 1 && !p->K_P_defined)
-                    continue;
-                lo[e] = fmin(lo[e], v[e]);
-                hi[e] = fmax(hi[e], v[e]);
-            }
-        }
-        fprintf(out, "drawbar study: %s\n", title);
-        if (spec.pull_sweet) {
-            fprintf(out, "  pull: each configuration at its own sweet spot\n");
-        } else {
-            fmt_kn(fb, sizeof fb, spec.F_DP);
-            fprintf(out, "  pull: F_DP = %s (F_DP/W = %.4f for the base "
-                    "tractor)\n", fb, spec.F_DP / spec.tractor.W);
-        }
-        fprintf(out, "  varied:");
-        for (int k = 0; k < np; k++)
-            fprintf(out, "%s %s %.6g..%.6g (%d)", k ? "," : "",
-                    spec.params[k].name, spec.params[k].min,
-                    spec.params[k].max, spec.params[k].levels);
-        fprintf(out, "\n");
-        fprintf(out, "  configurations: %zu, solved %zu", n, res.n_ok);
-        if (n_noeq)
-            fprintf(out, ", no equilibrium %zu", n_noeq);
-        if (n_other)
-            fprintf(out, ", failed %zu", n_other);
-        fprintf(out, "; largest residual %.2g (relative to W)\n",
-                res.max_residual);
-        if (res.n_ok) {
-            for (int e = 0; e < 3; e++)
-                fprintf(out, "  %-6s %.2f .. %.2f %%\n", eff_names[e],
-                        100.0 * lo[e], 100.0 * hi[e]);
-        }
-        if (have_cos) {
-            int order[DRAWBAR_STUDY_MAX_PARAMS];
-            for (int k = 0; k < np; k++)
-                order[cs[k].rank - 1] = k;
-            fprintf(out, "  most influential on eta_T (median |direction "
-                    "cosine|):");
-            for (int r = 0; r < np && r < 3; r++)
-                fprintf(out, "%s %s (%.3f)", r ? "," : "",
-                        spec.params[order[r]].name,
-                        cs[order[r]].influence);
-            fprintf(out, "\n");
-        }
-        if (have_reg) {
-            fprintf(out, "  regression (3.1): eta = a1 + a2 %s + a3 %s + a4 %s"
-                    " + a5 %s^2 + a6 %s^2\n"
-                    "                    + a7 %s*%s + a8 %s*%s + a9 %s*%s\n",
-                    reg[0], reg[1], reg[2], reg[0], reg[1], reg[0], reg[2],
-                    reg[0], reg[1], reg[2], reg[1]);
-            fprintf(out, "    %-6s", "");
-            for (int j = 0; j < 9; j++)
-                fprintf(out, " %10s%d", "a", j + 1);
-            fprintf(out, " %8s\n", "R2");
-            for (int e = 0; e < 3; e++) {
-                fprintf(out, "    %-6s", eff_names[e]);
-                for (int j = 0; j < 9; j++)
-                    fprintf(out, " %11.4g", coef[e][j]);
-                fprintf(out, " %8.5f\n", R2[e]);
-            }
-        }
-        if (have_kmopt && corners) {
-            static const char *const lay[2] = {
-                "isodiametric, no lead (K_W = 1, L = 0)",
-                "row-crop layout (K_W = 0.7, L = 0.03)"};
-            for (int q = 0; q < 2; q++)
-                fprintf(out, "  %s_opt at %s: %.4f (3.2), %.4f full model "
-                        "(eta_T %.2f %%)\n", reg[0], lay[q],
-                        drawbar_regression_opt(coef[0], corner_B[q],
-                                               corner_C[q]),
-                        corner_model[q], 100.0 * corner_eta[q]);
-        }
-        fprintf(out, "  files in %s/:", od.dir);
-        for (int f = 0; f < od.nfiles; f++)
-            fprintf(out, " %s", od.files[f]);
-        fprintf(out, "\n");
-        fprintf(out, "  wall time: %.3f s (sweep %.3f s, gradients %.3f s, "
-                "files, fit, optimum and figures %.3f s); %llu solves\n",
-                t_end - t_start, res.sweep_seconds, res.gradient_seconds,
-                t_end - t_sweep, res.solves);
-    }
+static void study_summary(FILE *out, const study *S)
+{
+    summary_sweep(out, S);
+    if (S->have_cos)
+        summary_cosines(out, S);
+    if (S->have_reg)
+        summary_regression(out, S);
+    if (S->have_kmopt && S->have_layouts)
+        summary_layouts(out, S);
+    fprintf(out, "  files in %s/:", S->od.dir);
+    for (int f = 0; f < S->od.nfiles; f++)
+        fprintf(out, " %s", S->od.files[f]);
+    fprintf(out, "\n");
+    fprintf(out, "  wall time: %.3f s (sweep %.3f s, gradients %.3f s, "
+            "files, fit, optimum and figures %.3f s); %llu solves\n",
+            S->t_end - S->t_start, S->res.sweep_seconds,
+            S->res.gradient_seconds, S->t_end - S->t_sweep, S->res.solves);
+}
 
-    for (int j = 0; j < 3; j++) {
-        free(col[j]);
-        free(y[j]);
-        free(fit[j]);
-        free(use[j]);
+/* Sweep, write and analyse a prepared study: the exit status. */
+static int study_execute(study *S)
+{
+    progress_state ps = {-1};
+    if (!S->sa.quiet && isatty(STDERR_FILENO)) {
+        S->spec.progress = progress_bar;
+        S->spec.progress_user = &ps;
     }
-    free(cv);
-    free(bv);
-    free(xo);
-    free(eo);
-    free(so);
-    drawbar_study_result_free(&res);
+    int rc = drawbar_study_run(&S->spec, &S->res);
+    if (rc != DRAWBAR_OK)
+        return cli_status_exit(rc, "study");
+    S->t_sweep = now_seconds();
+    if (write_sweep(&S->od, &S->spec, &S->res) != 0) {
+        cli_error_msg("%s", S->od.err);
+        return CLI_EXIT_WRITE;
+    }
+    int status = study_cosines(S);
+    if (status == CLI_EXIT_WRITE)
+        return status;
+    int r = study_regression(S);
+    if (r != CLI_EXIT_OK)
+        status = r;
+    if (S->have_reg && status == CLI_EXIT_OK)
+        status = study_optimum(S);
+    cli_setup_title(&S->setup, "", S->title, sizeof S->title);
+    if (!S->sa.no_plots && status == CLI_EXIT_OK)
+        status = study_figures(S);
+    S->finished = 1;
+    return status;
+}
+
+int cli_study_run(int argc, char **argv, FILE *out)
+{
+    study *S = calloc(1, sizeof *S);
+    if (!S) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    S->t_start = now_seconds();
+    int status = study_prepare(S, argc, argv);
+    if (status < 0) {
+        status = study_execute(S);
+        S->t_end = now_seconds();
+        if (S->finished && out && !S->sa.quiet)
+            study_summary(out, S);
+    }
+    drawbar_study_regression_free(&S->rg);
+    drawbar_study_optimum_free(&S->opt);
+    drawbar_study_result_free(&S->res);
+    free(S);
     return status;
 }
 

@@ -91,18 +91,33 @@ int cli_setup_load(cli_setup *s);
  * curve. */
 extern const char cli_setup_help[];
 
-/* One value option of a subcommand: "--pull" and where its value goes. */
+/* One option of a subcommand, e.g. "--pull", and where it goes: a value
+ * option sets *value; a flag (value NULL) sets *flag = 1; a repeatable
+ * option (count not NULL) sets value[(*count)++], at most max times (then
+ * "CMD: " full, a printf format with one %d for max, is the message).
+ * Write them with the CLI_* macros below. */
 typedef struct {
     const char *name;
     const char **value;
+    int *flag;
+    int *count;
+    int max;
+    const char *full;
 } cli_opt;
 
+#define CLI_VALUE(name, value) {(name), (value), NULL, NULL, 0, NULL}
+#define CLI_FLAG(name, flag) {(name), NULL, (flag), NULL, 0, NULL}
+#define CLI_LIST(name, array, count, max, full)                                \
+    {(name), (array), NULL, (count), (max), (full)}
+#define CLI_END {NULL, NULL, NULL, NULL, 0, NULL}
+
 /*
- * Parse a subcommand's arguments: the setup options above, --help / -h
- * (prints usage, a printf format whose one %s is cli_setup_help) and the
- * value options of opts (terminated by a NULL name), each as --opt VALUE or
- * --opt=VALUE.  Returns -1 when every argument was taken (go on), otherwise
- * the exit status the command should return at once.
+ * Parse a subcommand's arguments: the setup options above (none when s is
+ * NULL), --help / -h (prints usage: a printf format whose one %s is
+ * cli_setup_help, or plain text when s is NULL) and the options of opts
+ * (terminated by CLI_END), values as --opt VALUE or --opt=VALUE.  Returns
+ * -1 when every argument was taken (go on), otherwise the exit status the
+ * command should return at once.
  */
 int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt *opts);
 

@@ -1636,6 +1636,149 @@ DRAWBAR_API int drawbar_tyre_pressure_advice(drawbar_solver *solver,
                                  const drawbar_tyre_pressure_options *opts,
                                  drawbar_tyre_pressure_result *out);
 
+/* ------------------------------------------------------------------------ */
+/* Study analyses: what the design study derives from a sweep               */
+/* (MODEL.md section 7); nothing prints, results in caller-owned structs.   */
+/* ------------------------------------------------------------------------ */
+
+/* Index of the varied parameter called name in spec->params, or -1 when
+ * spec does not vary it. */
+DRAWBAR_API int drawbar_study_param_index(const drawbar_study_spec *spec,
+                                          const char *name);
+
+/* The thesis's range of a study parameter (the one drawbar_study_default
+ * gives it: K_M, B, K_W, L, h), SI units of the parameter, into *min <
+ * *max.  DRAWBAR_EUNKNOWN for a parameter without a default range,
+ * DRAWBAR_EINVAL for NULL arguments. */
+DRAWBAR_API int drawbar_study_default_range(const char *name, double *min,
+                                            double *max);
+
+/* levels (>= 2) values equally spaced from p->min to p->max, both included
+ * (drawbar_study_level with p->levels replaced by levels), SI, into
+ * v[0..levels-1].  DRAWBAR_EINVAL for levels < 2 or NULL arguments. */
+DRAWBAR_API int drawbar_study_linspace(const drawbar_study_param *p,
+                                       int levels, double *v);
+
+/* The data, masks and fits of the reduced regression model (3.1) over a
+ * study's configurations, for the three regressors A, B, C.  Arrays of
+ * length n owned by the struct: free with drawbar_study_regression_free. */
+typedef struct {
+    int k[3];          /* indices of A, B, C in the spec's params           */
+    size_t n;          /* configurations                                    */
+    double *x[3];      /* x[j][i]: regressor j of configuration i, SI       */
+    double *eta[3];    /* eta[e][i]: efficiency e (enum drawbar_efficiency)
+                          of configuration i, - (meaningless where unused)  */
+    int *use[3];       /* use[e][i] != 0: configuration i enters the fit of
+                          efficiency e: it is solved, and for eta_S its slip
+                          efficiency is defined (K_P_defined)               */
+    double *fit[3];    /* fit[e][i]: the fitted surface of e at i, -         */
+    double a[3][DRAWBAR_REGRESSION_TERMS]; /* coefficients a1..a9 of e     */
+    double R2[3];      /* coefficient of determination of e; NaN unfitted   */
+    int fitted;        /* 1 when all three fits succeeded                   */
+} drawbar_study_regression;
+
+/*
+ * Fill *reg from the result of drawbar_study_run with regressors k[0..2]
+ * (indices of varied parameters, as drawbar_study_param_index gives) and
+ * fit (3.1) to eta_T, eta_S, eta_M in this order (drawbar_regression_fit).
+ * Returns DRAWBAR_OK, DRAWBAR_ENOMEM (nothing kept), or the status of the
+ * first failing fit (DRAWBAR_EINVAL: the regressors do not vary enough);
+ * then the data and masks are kept and reg->fitted is 0.  Free *reg with
+ * drawbar_study_regression_free in every case.
+ */
+DRAWBAR_API int drawbar_study_regress(const drawbar_study_result *res,
+                                      const int k[3],
+                                      drawbar_study_regression *reg);
+
+/* Free the arrays of *reg and zero it; accepts NULL. */
+DRAWBAR_API void drawbar_study_regression_free(drawbar_study_regression *reg);
+
+/* The optimum of regressor A over a grid of C and B: the full model's
+ * maximiser of eta_T against (3.2).  Arrays owned by the struct: free with
+ * drawbar_study_optimum_free. */
+typedef struct {
+    size_t nc, nb;         /* levels of C and of B                         */
+    double *C, *B;         /* C[i] (nc values), B[j] (nb values), SI         */
+    double *x_model;       /* [i*nb + j]: maximiser of eta_T over A on the
+                              full model at C[i], B[j], SI; NaN on failure  */
+    double *eta_model;     /* [i*nb + j]: eta_T there, -; NaN on failure    */
+    int *status;           /* [i*nb + j]: drawbar_status of the optimum     */
+    double *x_regression;  /* [i*nb + j]: drawbar_regression_opt of the
+                              eta_T surface at (B[j], C[i]), SI            */
+} drawbar_study_optimum;
+
+/*
+ * The optimum of A = spec->params[k[0]] over its study range on the full
+ * model (drawbar_maximise_eta_grid, in parallel with spec->threads) at
+ * every pair of levels of C = params[k[2]] and B = params[k[1]] (levels of
+ * each, 0: their study levels), with a the eta_T coefficients of (3.1)
+ * for the regression's optimum.  Returns DRAWBAR_OK, DRAWBAR_ENOMEM,
+ * DRAWBAR_EINVAL, or the status of drawbar_maximise_eta_grid.  Free *opt
+ * with drawbar_study_optimum_free in every case.
+ */
+DRAWBAR_API int drawbar_study_optimum_grid(const drawbar_study_spec *spec,
+                                           const int k[3], const double *a,
+                                           int levels,
+                                           drawbar_study_optimum *opt);
+
+/* Free the arrays of *opt and zero it; accepts NULL. */
+DRAWBAR_API void drawbar_study_optimum_free(drawbar_study_optimum *opt);
+
+/* The thesis's two tractor layouts of MODEL.md section 7. */
+#define DRAWBAR_STUDY_LAYOUTS 2
+
+/* The optimum of A at one tractor layout. */
+typedef struct {
+    const char *name;    /* "isodiametric, no lead", "row-crop layout"     */
+    double C, B;         /* the layout's K_W and L, -                      */
+    double x_regression; /* (3.2): drawbar_regression_opt at (B, C), SI    */
+    double x_model;      /* the full model's maximiser of eta_T, SI; NaN
+                            when status != DRAWBAR_OK                      */
+    double eta_model;    /* eta_T there, -                                 */
+    int status;          /* drawbar_status of the full model's optimum     */
+} drawbar_study_layout;
+
+/*
+ * The optimum of A = spec->params[k[0]] at the two layouts of the thesis:
+ * isodiametric without lead (K_W = 1, L = 0) and row-crop (K_W = 0.7,
+ * L = 0.03), on the regression a (eta_T coefficients of (3.1)) and on the
+ * full model.  The regressors B and C must be L and K_W (DRAWBAR_EINVAL
+ * otherwise).  Returns DRAWBAR_OK when both were attempted; each layout's
+ * status says whether its full-model optimum was found.
+ */
+DRAWBAR_API int drawbar_study_layouts(const drawbar_study_spec *spec,
+                                      const int k[3], const double *a,
+                                      drawbar_study_layout out[DRAWBAR_STUDY_LAYOUTS]);
+
+/* Counts and efficiency ranges of a study's configurations. */
+typedef struct {
+    size_t n_ok;        /* solved (status DRAWBAR_OK)                       */
+    size_t n_noequil;   /* without an equilibrium (DRAWBAR_ENOEQUIL)        */
+    size_t n_failed;    /* any other status                                 */
+    double eta_min[3];  /* smallest eta_e over the solved configurations,
+                           eta_S only where defined; +inf when none, -      */
+    double eta_max[3];  /* largest, -inf when none, -                       */
+} drawbar_study_stats;
+
+/* Summarise a study's result into *s (n_ok + n_noequil + n_failed ==
+ * res->n). */
+DRAWBAR_API void drawbar_study_summarise(const drawbar_study_result *res,
+                                         drawbar_study_stats *s);
+
+/* One task of drawbar_parallel_tasks: must be safe to run concurrently with
+ * the other tasks. */
+typedef void (*drawbar_task_fn)(void *user, int task);
+
+/*
+ * Run fn(user, 0), ..., fn(user, ntasks - 1) in parallel on threads OpenMP
+ * threads (0: the OpenMP default), each task exactly once, and return when
+ * all have finished.  The split over threads is static, so results stored
+ * by task index do not depend on the thread count.  DRAWBAR_EINVAL for
+ * ntasks < 0, threads < 0 or no fn.
+ */
+DRAWBAR_API int drawbar_parallel_tasks(int ntasks, int threads,
+                                       drawbar_task_fn fn, void *user);
+
 #ifdef __cplusplus
 }
 #endif
