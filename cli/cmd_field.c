@@ -92,34 +92,6 @@ static const char *limit_name(int limit)
     }
 }
 
-/* Largest |relative residual| of (2.9) and the engine curve at a point,
- * recomputed here from the axle torques (an independent check of what the
- * library returns). */
-static double check_point(const drawbar_tractor *t, const drawbar_engine *e,
-                          const drawbar_field_spec *spec,
-                          const drawbar_field_point *f)
-{
-    const drawbar_point *p = &f->point;
-    double q = (t->L + 1.0) / (t->r_f / t->r_r);
-    double M_tr = p->M_r + q * p->M_f;                   /* (2.9) */
-    double M_e = M_tr / (f->tau * t->eta_tr);            /* (2.9) */
-    double w_r = f->engine.omega_e / f->tau;             /* (2.9) */
-    double v = w_r * t->r_r * (1.0 - p->s_r);            /* (2.24) */
-    double r = fabs(M_e - f->engine.M_e) / fabs(M_e);
-    r = fmax(r, fabs(v - f->engine.v) / fabs(v));
-    if (spec->mode == DRAWBAR_FIELD_FULL_THROTTLE) {
-        double Mc = drawbar_engine_max_torque(e, f->engine.omega_e);
-        r = fmax(r, fabs(Mc - M_e) / M_e);
-    } else if (spec->mode == DRAWBAR_FIELD_ENGINE_SPEED) {
-        r = fmax(r, fabs(f->engine.omega_e - spec->omega_e) / spec->omega_e);
-    }
-    if (spec->implement) {
-        double D = drawbar_implement_draft(spec->implement, f->engine.v);
-        r = fmax(r, fabs(D - p->F_DP) / p->F_DP);
-    }
-    return r;
-}
-
 /* ---- CSV / JSON -------------------------------------------------------- */
 
 static const char *const csv_cols[] = {
@@ -165,7 +137,7 @@ static void row_values(const field_ctx *c, const drawbar_field_point *fp,
         ok ? fp->fuel_volume_rate * L_PER_H_FROM_SI : nan,
         ok ? fp->fuel_per_area * L_PER_HA_FROM_SI : nan,
         ok ? fp->sfc_drawbar * G_PER_KWH_FROM_SI : nan,
-        ok ? check_point(c->t, c->e, c->spec, fp) : nan};
+        ok ? drawbar_field_point_residual(c->t, c->e, c->spec, fp) : nan};
     memcpy(v, vals, sizeof vals);
 }
 
@@ -349,6 +321,62 @@ static void why(FILE *f, const field_ctx *c, const drawbar_field_point *fp)
     fputs(b, f);
 }
 
+/* The best gear by drawbar power and the runner-up, so that the choice
+ * can be judged. */
+static void best_power(FILE *f, const field_ctx *c,
+                       const drawbar_field_point *pts, int best)
+{
+    const drawbar_field_point *b = &pts[best];
+    fprintf(f, "  best gear     %s (*): the largest drawbar power (a tie "
+            "within 0.1 %% goes to the lower fuel per hour), %.1f kW "
+            "at %.2f km/h and %.0f rpm, %.2f L/h", c->g->name[best],
+            b->engine.P_drawbar * 1e-3, b->engine.v * 3.6,
+            b->engine.omega_e * TO_RPM, b->fuel_volume_rate * L_PER_H_FROM_SI);
+    if (isfinite(b->fuel_per_area))
+        fprintf(f, ", %.2f L/ha", b->fuel_per_area * L_PER_HA_FROM_SI);
+    fputc('\n', f);
+    int second = drawbar_field_runner_up(pts, c->g->ngears, best);
+    if (second >= 0)
+        fprintf(f, "                next best gear %s: %.1f kW at %.2f "
+                "km/h (%.1f %% less)\n", c->g->name[second],
+                pts[second].engine.P_drawbar * 1e-3,
+                pts[second].engine.v * 3.6,
+                100.0 * (1.0 - pts[second].engine.P_drawbar
+                                   / b->engine.P_drawbar));
+}
+
+/* A fuel figure of the library's basis in the unit of the text. */
+static double fuel_shown(const drawbar_field_point *p, int basis)
+{
+    static const double to_unit[3] = {L_PER_HA_FROM_SI, L_PER_H_FROM_SI,
+                                      G_PER_KWH_FROM_SI};
+    return drawbar_field_fuel_figure(p, basis) * to_unit[basis];
+}
+
+/* The best gear by fuel against the lowest feasible gear ("gear up and
+ * throttle back"), on the figure the library ranked by. */
+static void best_fuel(FILE *f, const field_ctx *c,
+                      const drawbar_field_point *pts, int best)
+{
+    static const char *const units[3] = {
+        "L/ha", "L/h (no drawbar work at zero pull)", "g/kWh of drawbar work"};
+    const drawbar_field_point *b = &pts[best];
+    int basis = drawbar_field_fuel_basis(b);
+    double bv = fuel_shown(b, basis);
+    fprintf(f, "  best gear     %s (*): the least fuel, %.2f %s at %.2f "
+            "km/h and %.0f rpm (engine load %.0f %%)\n", c->g->name[best],
+            bv, units[basis], b->engine.v * 3.6, b->engine.omega_e * TO_RPM,
+            100.0 * b->load);
+    int low = drawbar_field_lowest_feasible(pts, c->g->ngears);
+    if (low >= 0 && low != best) {
+        double lv = fuel_shown(&pts[low], basis);
+        fprintf(f, "                against gear %s at %.0f rpm: %.2f %s, "
+                "so gearing up and throttling back saves %.1f %%\n",
+                c->g->name[low], pts[low].engine.omega_e * TO_RPM, lv,
+                units[basis], 100.0 * (1.0 - bv / lv));
+    }
+}
+
 static void text_table(FILE *f, const field_ctx *c,
                        const drawbar_field_point *pts, int best)
 {
@@ -368,7 +396,7 @@ static void text_table(FILE *f, const field_ctx *c,
             continue;
         }
         nfeas++;
-        worst = fmax(worst, check_point(c->t, c->e, c->spec, fp));
+        worst = fmax(worst, drawbar_field_point_residual(c->t, c->e, c->spec, fp));
         fprintf(f, "%5.0f %7.1f %5.1f %6.2f %6.2f %7.1f %6.1f %5.1f %6.2f ",
                 fp->engine.omega_e * TO_RPM, fp->engine.M_e, 100.0 * fp->load,
                 fp->point.F_DP * 1e-3, fp->engine.v * 3.6,
@@ -392,62 +420,10 @@ static void text_table(FILE *f, const field_ctx *c,
         fprintf(f, "  no gear can do this job\n");
         return;
     }
-    const drawbar_field_point *b = &pts[best];
-    if (c->objective == DRAWBAR_BEST_POWER) {
-        fprintf(f, "  best gear     %s (*): the largest drawbar power (a tie "
-                "within 0.1 %% goes to the lower fuel per hour), %.1f kW "
-                "at %.2f km/h and %.0f rpm, %.2f L/h", c->g->name[best],
-                b->engine.P_drawbar * 1e-3, b->engine.v * 3.6,
-                b->engine.omega_e * TO_RPM,
-                b->fuel_volume_rate * L_PER_H_FROM_SI);
-        if (isfinite(b->fuel_per_area))
-            fprintf(f, ", %.2f L/ha", b->fuel_per_area * L_PER_HA_FROM_SI);
-        fputc('\n', f);
-        /* the runner-up, so that the choice can be judged */
-        int second = -1;
-        for (int k = 0; k < c->g->ngears; k++)
-            if (k != best && pts[k].status == DRAWBAR_OK
-                && (second < 0 || pts[k].engine.P_drawbar
-                                      > pts[second].engine.P_drawbar))
-                second = k;
-        if (second >= 0)
-            fprintf(f, "                next best gear %s: %.1f kW at %.2f "
-                    "km/h (%.1f %% less)\n", c->g->name[second],
-                    pts[second].engine.P_drawbar * 1e-3,
-                    pts[second].engine.v * 3.6,
-                    100.0 * (1.0 - pts[second].engine.P_drawbar
-                                       / b->engine.P_drawbar));
-    } else {
-        /* per hectare with a width, else per kWh of drawbar work, and at
-         * zero pull (no drawbar work) per hour: what the library ranked */
-        int per_area = isfinite(b->fuel_per_area);
-        int per_hour = !per_area && !isfinite(b->sfc_drawbar);
-#define FUEL_OF(p) (per_area   ? (p).fuel_per_area * L_PER_HA_FROM_SI       \
-                    : per_hour ? (p).fuel_volume_rate * L_PER_H_FROM_SI     \
-                               : (p).sfc_drawbar * G_PER_KWH_FROM_SI)
-        double bv = FUEL_OF(*b);
-        const char *unit = per_area ? "L/ha"
-                           : per_hour ? "L/h (no drawbar work at zero pull)"
-                                      : "g/kWh of drawbar work";
-        fprintf(f, "  best gear     %s (*): the least fuel, %.2f %s at %.2f "
-                "km/h and %.0f rpm (engine load %.0f %%)\n", c->g->name[best],
-                bv, unit, b->engine.v * 3.6, b->engine.omega_e * TO_RPM,
-                100.0 * b->load);
-        /* "gear up and throttle back": compare with the lowest feasible
-         * gear, which runs the engine fastest */
-        int low = -1;
-        for (int k = 0; k < c->g->ngears && low < 0; k++)
-            if (pts[k].status == DRAWBAR_OK)
-                low = k;
-        if (low >= 0 && low != best) {
-            double lv = FUEL_OF(pts[low]);
-            fprintf(f, "                against gear %s at %.0f rpm: %.2f %s, "
-                    "so gearing up and throttling back saves %.1f %%\n",
-                    c->g->name[low], pts[low].engine.omega_e * TO_RPM, lv,
-                    unit, 100.0 * (1.0 - bv / lv));
-        }
-#undef FUEL_OF
-    }
+    if (c->objective == DRAWBAR_BEST_POWER)
+        best_power(f, c, pts, best);
+    else
+        best_fuel(f, c, pts, best);
     fprintf(f, "  verification  %d feasible gear%s: (2.9)%s the engine curve%s "
             "hold to %.1e relative\n", nfeas, nfeas == 1 ? "" : "s",
             c->imp ? "," : " and", c->imp ? " and the draft" : "", worst);
@@ -504,11 +480,30 @@ static void text_one(FILE *f, const field_ctx *c, const drawbar_field_point *fp)
     fprintf(f, "  verification  (2.9)%s the engine curve%s hold to %.1e "
             "relative; equilibrium residuals %.1e, %.1e, %.1e\n",
             c->imp ? "," : " and", c->imp ? " and the draft" : "",
-            check_point(c->t, c->e, c->spec, fp), p->residual[0],
+            drawbar_field_point_residual(c->t, c->e, c->spec, fp), p->residual[0],
             p->residual[1], p->residual[2]);
 }
 
 /* ---- the chart ------------------------------------------------------------- */
+
+/* The operating points of the feasible gears for the chart: how many, and
+ * *obest the index of the best gear among them (-1: none). */
+static int chart_points(const field_ctx *c, const drawbar_field_point *pts,
+                        int best, double *ov, double *oF, int *obest)
+{
+    int nops = 0;
+    *obest = -1;
+    for (int k = 0; k < c->g->ngears; k++) {
+        if (pts[k].status != DRAWBAR_OK)
+            continue;
+        if (k == best)
+            *obest = nops;
+        ov[nops] = pts[k].engine.v;
+        oF[nops] = pts[k].point.F_DP;
+        nops++;
+    }
+    return nops;
+}
 
 static int draw_chart(const char *path, const field_ctx *c, cli_setup *setup,
                       const drawbar_field_point *pts, int best, char *err,
@@ -517,52 +512,30 @@ static int draw_chart(const char *path, const field_ctx *c, cli_setup *setup,
     enum { NP = 81 };
     int ng = c->g->ngears;
     drawbar_solver *ws = drawbar_solver_alloc(NULL);
-    drawbar_point *curve = calloc(NP, sizeof *curve);
     double *buf = calloc((size_t)ng * NP * 2, sizeof *buf);
+    size_t *n = calloc((size_t)ng, sizeof *n);
     cli_gear_curve *gc = calloc((size_t)ng, sizeof *gc);
     double *ov = calloc((size_t)ng, sizeof *ov), *oF = calloc((size_t)ng, sizeof *oF);
     int rc = -1;
-    if (!ws || !curve || !buf || !gc || !ov || !oF) {
+    if (!ws || !buf || !n || !gc || !ov || !oF) {
         snprintf(err, errlen, "out of memory");
         goto out;
     }
-    if (drawbar_curve(ws, &setup->tractor, &setup->soil_front,
-                      &setup->soil_rear, NP, 0.0, curve, NULL) != DRAWBAR_OK) {
-        snprintf(err, errlen, "cannot compute the pull range for the chart");
+    double *v = buf, *F = buf + (size_t)ng * NP;
+    int r = drawbar_field_pull_speed(ws, &setup->tractor, &setup->soil_front,
+                                     &setup->soil_rear, c->e, c->g, NP, v, F, n);
+    if (r != DRAWBAR_OK) {
+        snprintf(err, errlen, r == DRAWBAR_ENOMEM ? "out of memory"
+                              : "cannot compute the pull range for the chart");
         goto out;
     }
-    drawbar_field_spec full;
-    memset(&full, 0, sizeof full);
-    full.mode = DRAWBAR_FIELD_FULL_THROTTLE;
     for (int k = 0; k < ng; k++) {
-        double *v = buf + (size_t)k * NP * 2, *F = v + NP;
-        size_t m = 0;
-        for (int i = 0; i < NP; i++) {
-            drawbar_field_point fp;
-            memset(&fp, 0, sizeof fp);
-            fp.point = curve[i]; /* NOLINT(clang-analyzer-core.uninitialized.Assign): filled by drawbar_curve */
-            if (drawbar_field_engine_point(&setup->tractor, c->e, c->g->tau[k],
-                                           &fp.point, &full, &fp) != DRAWBAR_OK)
-                break;
-            v[m] = fp.engine.v;
-            F[m] = curve[i].F_DP;
-            m++;
-        }
         gc[k].name = c->g->name[k];
-        gc[k].v = v;
-        gc[k].F = F;
-        gc[k].n = m;
+        gc[k].v = v + (size_t)k * NP;
+        gc[k].F = F + (size_t)k * NP;
+        gc[k].n = n[k];
     }
-    int nops = 0, obest = -1;
-    for (int k = 0; k < ng; k++) {
-        if (pts[k].status != DRAWBAR_OK)
-            continue;
-        if (k == best)
-            obest = nops;
-        ov[nops] = pts[k].engine.v;
-        oF[nops] = pts[k].point.F_DP;
-        nops++;
-    }
+    int obest, nops = chart_points(c, pts, best, ov, oF, &obest);
     char title[512];
     snprintf(title, sizeof title, "tractor %s (%s) on %s", c->tractor,
              c->t->drive == DRAWBAR_DRIVE_2WD ? "2WD" : "MFWD", c->soil_front);
@@ -571,8 +544,8 @@ static int draw_chart(const char *path, const field_ctx *c, cli_setup *setup,
                              obest, title, err, errlen);
 out:
     drawbar_solver_free(ws);
-    free(curve);
     free(buf);
+    free(n);
     free(gc);
     free(ov);
     free(oF);
@@ -581,81 +554,83 @@ out:
 
 /* ---- the command ------------------------------------------------------------ */
 
-static int find_gear(const drawbar_gearbox *g, const char *name)
+typedef struct {
+    cli_args a;
+    cli_setup setup;
+    const char *pull_arg, *impl_arg, *gear_arg, *engine_arg, *speed_arg;
+    const char *width_arg, *best_arg, *format_arg, *output_arg, *plot_arg;
+    const char *engine_file;
+    int format, objective, one;
+    drawbar_engine eng;
+    drawbar_gearbox gb;
+    const char *const *notes;
+    char src[600];
+    drawbar_field_spec spec;
+    drawbar_implement imp;
+    char impl_name[256];
+    drawbar_point lim;
+    drawbar_field_point *pts;
+    int best;
+} field_run;
+
+static int parse_field_args(field_run *R)
 {
-    for (int k = 0; k < g->ngears; k++)
-        if (strcmp(g->name[k], name) == 0)
-            return k;
-    char *end;
-    long n = strtol(name, &end, 10);
-    if (end != name && *end == '\0' && n >= 1 && n <= g->ngears)
-        return (int)n - 1;
+    const cli_opt opts[] = {
+        CLI_VALUE("--pull", &R->pull_arg),
+        CLI_VALUE("--implement", &R->impl_arg),
+        CLI_VALUE("--gear", &R->gear_arg),
+        CLI_VALUE("--engine-speed", &R->engine_arg),
+        CLI_VALUE("--speed", &R->speed_arg),
+        CLI_VALUE("--working-width", &R->width_arg),
+        CLI_VALUE("--best", &R->best_arg),
+        CLI_VALUE("--format", &R->format_arg),
+        CLI_VALUE("--output", &R->output_arg),
+        CLI_VALUE("--plot", &R->plot_arg),
+        CLI_VALUE("--engine", &R->engine_file),
+        CLI_END,
+    };
+    return cli_setup_parse(&R->a, &R->setup, field_usage, opts);
+}
+
+/* --format, the choice of job, --best and --plot. */
+static int check_field_args(field_run *R)
+{
+    cli_args *a = &R->a;
+    if (cli_parse_format(R->format_arg, 7u, &R->format) != 0)
+        return cli_usage_error(a, "--format: '%s' is not one of text, csv, "
+                               "json", R->format_arg);
+    if (!R->pull_arg == !R->impl_arg)
+        return cli_usage_error(a, "give either --pull or --implement (see "
+                               "'drawbar field --help')");
+    if (R->engine_arg && R->speed_arg)
+        return cli_usage_error(a, "give either --engine-speed or --speed, "
+                               "not both");
+    R->objective = R->speed_arg ? DRAWBAR_BEST_FUEL : DRAWBAR_BEST_POWER;
+    if (R->best_arg) {
+        if (strcmp(R->best_arg, "power") == 0)
+            R->objective = DRAWBAR_BEST_POWER;
+        else if (strcmp(R->best_arg, "fuel") == 0)
+            R->objective = DRAWBAR_BEST_FUEL;
+        else
+            return cli_usage_error(a, "--best: '%s' is not one of power, "
+                                   "fuel", R->best_arg);
+    }
+    if (R->plot_arg && !cli_plot_device(R->plot_arg))
+        return cli_usage_error(a, "--plot: '%s': the file name must end in "
+                               ".svg, .png or .pdf", R->plot_arg);
     return -1;
 }
 
-int cmd_field(int argc, char **argv)
+/* The tractor, soils, engine and gearbox. */
+static int load_field_inputs(field_run *R)
 {
-    cli_args a;
-    cli_setup setup;
-    const char *pull_arg = NULL, *impl_arg = NULL, *gear_arg = NULL;
-    const char *engine_arg = NULL, *speed_arg = NULL, *width_arg = NULL;
-    const char *best_arg = NULL, *format_arg = "text", *output_arg = NULL;
-    const char *plot_arg = NULL, *engine_file = NULL;
-    cli_args_init(&a, argc, argv, "drawbar field");
-    cli_setup_init(&setup);
-
-    const cli_opt opts[] = {
-        CLI_VALUE("--pull", &pull_arg),
-        CLI_VALUE("--implement", &impl_arg),
-        CLI_VALUE("--gear", &gear_arg),
-        CLI_VALUE("--engine-speed", &engine_arg),
-        CLI_VALUE("--speed", &speed_arg),
-        CLI_VALUE("--working-width", &width_arg),
-        CLI_VALUE("--best", &best_arg),
-        CLI_VALUE("--format", &format_arg),
-        CLI_VALUE("--output", &output_arg),
-        CLI_VALUE("--plot", &plot_arg),
-        CLI_VALUE("--engine", &engine_file),
-        CLI_END,
-    };
-    int pr = cli_setup_parse(&a, &setup, field_usage, opts);
-    if (pr >= 0)
-        return pr;
-
-    int format;
-    if (cli_parse_format(format_arg, 7u, &format) != 0)
-        return cli_usage_error(&a, "--format: '%s' is not one of text, csv, "
-                               "json", format_arg);
-    if (!pull_arg == !impl_arg)
-        return cli_usage_error(&a, "give either --pull or --implement (see "
-                               "'drawbar field --help')");
-    if (engine_arg && speed_arg)
-        return cli_usage_error(&a, "give either --engine-speed or --speed, "
-                               "not both");
-    int objective = speed_arg ? DRAWBAR_BEST_FUEL : DRAWBAR_BEST_POWER;
-    if (best_arg) {
-        if (strcmp(best_arg, "power") == 0)
-            objective = DRAWBAR_BEST_POWER;
-        else if (strcmp(best_arg, "fuel") == 0)
-            objective = DRAWBAR_BEST_FUEL;
-        else
-            return cli_usage_error(&a, "--best: '%s' is not one of power, "
-                                   "fuel", best_arg);
-    }
-    if (plot_arg && !cli_plot_device(plot_arg))
-        return cli_usage_error(&a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", plot_arg);
-
-    int status = cli_setup_load(&setup);
+    int status = cli_setup_load(&R->setup);
     if (status != CLI_EXIT_OK)
         return status;
-    const drawbar_tractor *t = &setup.tractor;
-
-    drawbar_engine eng;
-    drawbar_gearbox gb;
+    const drawbar_tractor *t = &R->setup.tractor;
+    const char *tname = R->setup.tractor_arg;
     cli_error cerr;
-    const char *const *notes = NULL;
-    if (cli_load_engine(setup.tractor_arg, engine_file, t, &eng, &gb, &notes,
+    if (cli_load_engine(tname, R->engine_file, t, &R->eng, &R->gb, &R->notes,
                         &cerr) != 0) {
         fprintf(stderr, "%s%s\n", strncmp(cerr.msg, "drawbar", 7) ? "drawbar: "
                                                                    : "",
@@ -663,161 +638,210 @@ int cmd_field(int argc, char **argv)
         return CLI_EXIT_USAGE;
     }
     char emsg[512];
-    if (drawbar_gearbox_check(&gb, t, emsg, sizeof emsg) != DRAWBAR_OK) {
-        cli_error_msg("%s: [gearbox] %s", engine_file ? engine_file
-                                                      : setup.tractor_arg,
-                      emsg);
+    if (drawbar_gearbox_check(&R->gb, t, emsg, sizeof emsg) != DRAWBAR_OK) {
+        cli_error_msg("%s: [gearbox] %s", R->engine_file ? R->engine_file
+                                                         : tname, emsg);
         return CLI_EXIT_USAGE;
     }
-    char src[600];
-    if (engine_file)
-        snprintf(src, sizeof src, "file %s", engine_file);
-    else if (setup.tractor_preset)
-        snprintf(src, sizeof src, "preset %s", setup.tractor_arg);
+    if (R->engine_file)
+        snprintf(R->src, sizeof R->src, "file %s", R->engine_file);
+    else if (R->setup.tractor_preset)
+        snprintf(R->src, sizeof R->src, "preset %s", tname);
     else
-        snprintf(src, sizeof src, "file %s", setup.tractor_arg);
+        snprintf(R->src, sizeof R->src, "file %s", tname);
+    return -1;
+}
 
-    drawbar_field_spec spec;
-    memset(&spec, 0, sizeof spec);
+/* --pull or --implement, and --working-width. */
+static int parse_job(field_run *R)
+{
+    cli_args *a = &R->a;
+    drawbar_field_spec *spec = &R->spec;
     char err[512];
-    drawbar_implement imp;
-    char impl_name[256] = "";
-    double impl_width = 0.0;
-    if (pull_arg) {
-        if (cli_parse_pull(pull_arg, t->W, &spec.F_DP, err, sizeof err) != 0)
-            return cli_usage_error(&a, "--pull: %s", err);
-        if (!(spec.F_DP >= 0))
-            return cli_usage_error(&a, "--pull: must not be negative");
+    if (R->pull_arg) {
+        if (cli_parse_pull(R->pull_arg, R->setup.tractor.W, &spec->F_DP, err,
+                           sizeof err) != 0)
+            return cli_usage_error(a, "--pull: %s", err);
+        if (!(spec->F_DP >= 0))
+            return cli_usage_error(a, "--pull: must not be negative");
     } else {
-        if (cli_load_implement(impl_arg, &imp, impl_name, sizeof impl_name,
-                               &impl_width, &cerr) != 0) {
+        cli_error cerr;
+        double impl_width = 0.0;
+        if (cli_load_implement(R->impl_arg, &R->imp, R->impl_name,
+                               sizeof R->impl_name, &impl_width, &cerr) != 0) {
             fprintf(stderr, "drawbar: %s\n", cerr.msg);
             return CLI_EXIT_USAGE;
         }
-        spec.implement = &imp;
-        spec.width = impl_width;
+        spec->implement = &R->imp;
+        spec->width = impl_width;
     }
-    if (width_arg) {
-        if (cli_parse_quantity(width_arg, "length", &spec.width, err,
+    if (R->width_arg) {
+        if (cli_parse_quantity(R->width_arg, "length", &spec->width, err,
                                sizeof err) != 0)
-            return cli_usage_error(&a, "--working-width: %s", err);
-        if (!(spec.width > 0 && spec.width < 100))
-            return cli_usage_error(&a, "--working-width: must be above 0 and "
+            return cli_usage_error(a, "--working-width: %s", err);
+        if (!(spec->width > 0 && spec->width < 100))
+            return cli_usage_error(a, "--working-width: must be above 0 and "
                                    "below 100 m");
     }
-    spec.mode = DRAWBAR_FIELD_FULL_THROTTLE;
-    if (engine_arg) {
-        if (cli_parse_quantity(engine_arg, "angular_speed", &spec.omega_e, err,
+    return -1;
+}
+
+/* --engine-speed or --speed (the throttle), and --gear. */
+static int parse_throttle(field_run *R)
+{
+    cli_args *a = &R->a;
+    drawbar_field_spec *spec = &R->spec;
+    char err[512];
+    spec->mode = DRAWBAR_FIELD_FULL_THROTTLE;
+    if (R->engine_arg) {
+        if (cli_parse_quantity(R->engine_arg, "angular_speed", &spec->omega_e,
+                               err, sizeof err) != 0)
+            return cli_usage_error(a, "--engine-speed: %s", err);
+        if (!(spec->omega_e > 0))
+            return cli_usage_error(a, "--engine-speed: must be positive");
+        spec->mode = DRAWBAR_FIELD_ENGINE_SPEED;
+    }
+    if (R->speed_arg) {
+        if (cli_parse_quantity(R->speed_arg, "speed", &spec->v, err,
                                sizeof err) != 0)
-            return cli_usage_error(&a, "--engine-speed: %s", err);
-        if (!(spec.omega_e > 0))
-            return cli_usage_error(&a, "--engine-speed: must be positive");
-        spec.mode = DRAWBAR_FIELD_ENGINE_SPEED;
+            return cli_usage_error(a, "--speed: %s", err);
+        if (!(spec->v > 0))
+            return cli_usage_error(a, "--speed: must be positive");
+        spec->mode = DRAWBAR_FIELD_TRAVEL_SPEED;
     }
-    if (speed_arg) {
-        if (cli_parse_quantity(speed_arg, "speed", &spec.v, err, sizeof err) != 0)
-            return cli_usage_error(&a, "--speed: %s", err);
-        if (!(spec.v > 0))
-            return cli_usage_error(&a, "--speed: must be positive");
-        spec.mode = DRAWBAR_FIELD_TRAVEL_SPEED;
-    }
-    int one = -1;
-    if (gear_arg) {
-        one = find_gear(&gb, gear_arg);
-        if (one < 0) {
+    R->one = -1;
+    if (R->gear_arg) {
+        R->one = drawbar_gearbox_find(&R->gb, R->gear_arg);
+        if (R->one < 0) {
             char list[DRAWBAR_GEARS_MAX * DRAWBAR_GEAR_NAME + 64] = "";
             size_t o = 0;
-            for (int k = 0; k < gb.ngears; k++)
+            for (int k = 0; k < R->gb.ngears; k++)
                 o += (size_t)snprintf(list + o, sizeof list - o, "%s%s",
-                                      k ? " " : "", gb.name[k]);
-            return cli_usage_error(&a, "--gear: '%s' is not a gear of this "
-                                   "gearbox: one of %s", gear_arg, list);
+                                      k ? " " : "", R->gb.name[k]);
+            return cli_usage_error(a, "--gear: '%s' is not a gear of this "
+                                   "gearbox: one of %s", R->gear_arg, list);
         }
     }
+    return -1;
+}
 
+/* The traction limit and the gears' operating points. */
+static int solve_field(field_run *R)
+{
+    const cli_setup *su = &R->setup;
     drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    drawbar_field_point *pts = calloc((size_t)gb.ngears, sizeof *pts);
-    if (!solver || !pts) {
+    R->pts = calloc((size_t)R->gb.ngears, sizeof *R->pts);
+    if (!solver || !R->pts) {
         drawbar_solver_free(solver);
-        free(pts);
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    drawbar_point lim;
-    int rc = drawbar_traction_limit(solver, t, &setup.soil_front,
-                                    &setup.soil_rear, &lim);
-    int best = -1;
-    if (rc == DRAWBAR_OK) {
-        if (one >= 0) {
-            rc = drawbar_field_solve(solver, t, &setup.soil_front,
-                                     &setup.soil_rear, &eng, &gb, one, &spec,
-                                     &pts[one]);
-            if (rc == DRAWBAR_OK)
-                best = one;
-        } else {
-            rc = drawbar_field_gears(solver, t, &setup.soil_front,
-                                     &setup.soil_rear, &eng, &gb, &spec,
-                                     objective, pts, &best);
-        }
+    int rc = drawbar_traction_limit(solver, &su->tractor, &su->soil_front,
+                                    &su->soil_rear, &R->lim);
+    R->best = -1;
+    if (rc == DRAWBAR_OK && R->one >= 0) {
+        rc = drawbar_field_solve(solver, &su->tractor, &su->soil_front,
+                                 &su->soil_rear, &R->eng, &R->gb, R->one,
+                                 &R->spec, &R->pts[R->one]);
+        if (rc == DRAWBAR_OK)
+            R->best = R->one;
+    } else if (rc == DRAWBAR_OK) {
+        rc = drawbar_field_gears(solver, &su->tractor, &su->soil_front,
+                                 &su->soil_rear, &R->eng, &R->gb, &R->spec,
+                                 R->objective, R->pts, &R->best);
     }
     drawbar_solver_free(solver);
-    if (rc != DRAWBAR_OK && rc != DRAWBAR_ERANGE) {
-        free(pts);
+    if (rc != DRAWBAR_OK && rc != DRAWBAR_ERANGE)
         return cli_status_exit(rc, "field");
-    }
+    return -1;
+}
 
-    field_ctx c = {setup.tractor_arg, setup.soil_front_name,
-                   setup.soil_rear_name, src, impl_name, t, &eng, &gb, &spec,
-                   spec.implement, objective, best_arg != NULL, one >= 0,
-                   lim.F_DP};
-    cli_outfile o;
-    FILE *f = stdout;
-    if (output_arg) {
-        if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, err,
-                             sizeof err) != 0) {
-            cli_error_msg("%s", err);
-            free(pts);
-            return CLI_EXIT_WRITE;
-        }
-        f = o.f;
-    }
-    int first = one >= 0 ? one : 0, last = one >= 0 ? one : gb.ngears - 1;
-    if (format == CLI_FORMAT_CSV)
-        write_csv(f, &c, pts, first, last, best);
-    else if (format == CLI_FORMAT_JSON)
-        write_json(f, &c, pts, first, last, best);
-    else {
-        header(f, &c);
+/* The table, CSV or JSON to f. */
+static void write_field(FILE *f, const field_run *R, const field_ctx *c)
+{
+    int one = R->one;
+    int first = one >= 0 ? one : 0, last = one >= 0 ? one : R->gb.ngears - 1;
+    if (R->format == CLI_FORMAT_CSV) {
+        write_csv(f, c, R->pts, first, last, R->best);
+    } else if (R->format == CLI_FORMAT_JSON) {
+        write_json(f, c, R->pts, first, last, R->best);
+    } else {
+        header(f, c);
         if (one >= 0)
-            text_one(f, &c, &pts[one]);
+            text_one(f, c, &R->pts[one]);
         else
-            text_table(f, &c, pts, best);
-        for (int i = 0; notes && one < 0 && notes[i]; i++)
+            text_table(f, c, R->pts, R->best);
+        for (int i = 0; R->notes && one < 0 && R->notes[i]; i++)
             fprintf(f, "%s%s\n", i ? "                " : "  engine notes  ",
-                    notes[i]);
+                    R->notes[i]);
     }
-    status = CLI_EXIT_OK;
-    if (output_arg && cli_outfile_commit(&o, err, sizeof err) != 0) {
+}
+
+/* Write the results and the chart: the exit status. */
+static int output_field(field_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
+    field_ctx c = {R->setup.tractor_arg, R->setup.soil_front_name,
+                   R->setup.soil_rear_name, R->src, R->impl_name, t, &R->eng,
+                   &R->gb, &R->spec, R->spec.implement, R->objective,
+                   R->best_arg != NULL, R->one >= 0, R->lim.F_DP};
+    char err[512];
+    cli_outfile o;
+    if (R->output_arg && cli_outfile_open(&o, R->output_arg, CLI_OUTFILE_STREAM,
+                                          err, sizeof err) != 0) {
+        cli_error_msg("%s", err);
+        return CLI_EXIT_WRITE;
+    }
+    write_field(R->output_arg ? o.f : stdout, R, &c);
+    int status = CLI_EXIT_OK;
+    if (R->output_arg && cli_outfile_commit(&o, err, sizeof err) != 0) {
         cli_error_msg("%s", err);
         status = CLI_EXIT_WRITE;
     }
-    if (plot_arg && status == CLI_EXIT_OK) {
-        if (draw_chart(plot_arg, &c, &setup, pts, best, err, sizeof err) != 0) {
-            cli_error_msg("%s", err);
-            status = CLI_EXIT_WRITE;
-        }
+    if (R->plot_arg && status == CLI_EXIT_OK
+        && draw_chart(R->plot_arg, &c, &R->setup, R->pts, R->best, err,
+                      sizeof err) != 0) {
+        cli_error_msg("%s", err);
+        status = CLI_EXIT_WRITE;
     }
-    if (status == CLI_EXIT_OK && best < 0) {
-        if (one >= 0) {
+    if (status == CLI_EXIT_OK && R->best < 0) {
+        if (R->one >= 0) {
             char why_msg[256];
-            why_str(why_msg, sizeof why_msg, &c, &pts[one]);
-            cli_error_msg("gear %s cannot do this job: %s", gb.name[one],
+            why_str(why_msg, sizeof why_msg, &c, &R->pts[R->one]);
+            cli_error_msg("gear %s cannot do this job: %s", R->gb.name[R->one],
                           why_msg);
         } else {
             cli_error_msg("no gear can do this job (see the table)");
         }
         status = CLI_EXIT_NOEQUIL;
     }
-    free(pts);
-    return cli_finish_stdout(status);
+    return status;
+}
+
+int cmd_field(int argc, char **argv)
+{
+    field_run *R = calloc(1, sizeof *R);
+    if (!R) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    R->format_arg = "text";
+    cli_args_init(&R->a, argc, argv, "drawbar field");
+    cli_setup_init(&R->setup);
+    int status = parse_field_args(R);
+    if (status < 0)
+        status = check_field_args(R);
+    if (status < 0)
+        status = load_field_inputs(R);
+    if (status < 0)
+        status = parse_job(R);
+    if (status < 0)
+        status = parse_throttle(R);
+    if (status < 0)
+        status = solve_field(R);
+    if (status < 0)
+        status = cli_finish_stdout(output_field(R));
+    free(R->pts);
+    free(R);
+    return status;
 }

@@ -1779,6 +1779,68 @@ typedef void (*drawbar_task_fn)(void *user, int task);
 DRAWBAR_API int drawbar_parallel_tasks(int ntasks, int threads,
                                        drawbar_task_fn fn, void *user);
 
+/* ------------------------------------------------------------------------ */
+/* Field reports: what follows from the gears' operating points            */
+/* ------------------------------------------------------------------------ */
+
+/* The largest relative residual at a solved field point f, recomputed from
+ * its axle torques (an independent check of drawbar_field_solve): the
+ * engine torque and travel speed of (2.9) and (2.24), the full-throttle
+ * curve (spec->mode FULL_THROTTLE) or the imposed engine speed (ENGINE_SPEED),
+ * and with spec->implement the draft at the travel speed; -. */
+DRAWBAR_API double drawbar_field_point_residual(const drawbar_tractor *t,
+                                                const drawbar_engine *e,
+                                                const drawbar_field_spec *spec,
+                                                const drawbar_field_point *f);
+
+/* The index of the gear of g called name, or given by its number 1 ..
+ * ngears ("3" is the third gear unless a gear is named "3"); -1 when none. */
+DRAWBAR_API int drawbar_gearbox_find(const drawbar_gearbox *g, const char *name);
+
+/* Among pts[0..ngears-1], the feasible gear other than best with the
+ * largest drawbar power (the first of equals); -1 when there is none. */
+DRAWBAR_API int drawbar_field_runner_up(const drawbar_field_point *pts,
+                                        int ngears, int best);
+
+/* The lowest feasible gear of pts[0..ngears-1] (it runs the engine
+ * fastest), -1 when none is feasible. */
+DRAWBAR_API int drawbar_field_lowest_feasible(const drawbar_field_point *pts,
+                                              int ngears);
+
+/* What DRAWBAR_BEST_FUEL ranks the gears by. */
+enum drawbar_fuel_basis {
+    DRAWBAR_FUEL_PER_AREA = 0,        /* fuel_per_area, m^3/m^2         */
+    DRAWBAR_FUEL_PER_HOUR = 1,        /* fuel_volume_rate, m^3/s        */
+    DRAWBAR_FUEL_PER_DRAWBAR_WORK = 2 /* sfc_drawbar, kg/J              */
+};
+
+/* The fuel figure of the best gear's point best: per area with a working
+ * width, else per drawbar work, and at zero pull (no drawbar work) per
+ * hour (enum drawbar_fuel_basis). */
+DRAWBAR_API int drawbar_field_fuel_basis(const drawbar_field_point *best);
+
+/* The fuel figure of p on a basis (enum drawbar_fuel_basis), SI unit of
+ * that basis. */
+DRAWBAR_API double drawbar_field_fuel_figure(const drawbar_field_point *p,
+                                             int basis);
+
+/*
+ * The pull-speed chart of a tractor test: the traction curve
+ * (drawbar_curve, npoints >= 2 points up to the traction limit) put in
+ * every gear of g at full throttle (drawbar_field_engine_point).  Gear k's
+ * curve is v[k*npoints + i] (m/s), F[k*npoints + i] (N) for i < n[k]: its
+ * points up to the first the engine cannot give.  v and F hold ngears *
+ * npoints values, n ngears.  Returns DRAWBAR_OK, DRAWBAR_EINVAL,
+ * DRAWBAR_ENOMEM or drawbar_curve's failure.
+ */
+DRAWBAR_API int drawbar_field_pull_speed(drawbar_solver *solver,
+                                         const drawbar_tractor *t,
+                                         const drawbar_soil *soil_front,
+                                         const drawbar_soil *soil_rear,
+                                         const drawbar_engine *e,
+                                         const drawbar_gearbox *g, int npoints,
+                                         double *v, double *F, size_t *n);
+
 #ifdef __cplusplus
 }
 #endif
