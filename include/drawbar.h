@@ -1841,6 +1841,54 @@ DRAWBAR_API int drawbar_field_pull_speed(drawbar_solver *solver,
                                          const drawbar_gearbox *g, int npoints,
                                          double *v, double *F, size_t *n);
 
+/* ------------------------------------------------------------------------ */
+/* Drive modes compared: MFWD against 2WD                                   */
+/* ------------------------------------------------------------------------ */
+
+/* Light pulls of drawbar_drive_compare. */
+#define DRAWBAR_DRIVE_LIGHT_PULLS 9
+
+/* The same tractor in MFWD and in 2WD (front axle disengaged, M_f = 0). */
+typedef struct {
+    drawbar_tractor tractor_mfwd, tractor_2wd; /* the tractor in each mode */
+    drawbar_curve_info mfwd, twowd; /* their curves' summaries            */
+    double F_light_lo, F_light_hi;  /* range of the light pulls, N: from 0
+                                       (or from inside the wind-up band at
+                                       negative pulls, at least -0.25 W) to
+                                       past the wind-up band, at least
+                                       0.1 W, at most 0.9 of either
+                                       traction limit                      */
+    drawbar_point light_mfwd[DRAWBAR_DRIVE_LIGHT_PULLS]; /* MFWD at the
+                                       light pulls, equally spaced          */
+    drawbar_point light_2wd[DRAWBAR_DRIVE_LIGHT_PULLS];  /* 2WD there       */
+    int light_2wd_ok[DRAWBAR_DRIVE_LIGHT_PULLS]; /* 1: light_2wd[i] has an
+                                       equilibrium (a braking rear axle at
+                                       a negative pull may have none)      */
+    double F_circ;                  /* the pull below which an MFWD axle's
+                                       power is negative (power
+                                       circulates), N, by bisection to
+                                       2^-60 of the range; NaN when the
+                                       light pulls do not cross it          */
+} drawbar_drive_comparison;
+
+/*
+ * Compare the drive modes of *t on the soils: the efficiency curves
+ * (drawbar_curve, npoints >= 2, up to each traction limit) into pm (MFWD)
+ * and p2 (2WD), npoints each, the light pulls and the circulation pull
+ * into *c.  Returns DRAWBAR_OK, DRAWBAR_EINVAL, or the first failing
+ * solve's status.
+ */
+DRAWBAR_API int drawbar_drive_compare(drawbar_solver *ws, const drawbar_tractor *t,
+                                      const drawbar_soil *sf,
+                                      const drawbar_soil *sr, int npoints,
+                                      drawbar_point *pm, drawbar_point *p2,
+                                      drawbar_drive_comparison *c);
+
+/* The rear axle's angular speed at travel speed v (m/s) at the point p:
+ * v / (r_r (1 - s_r)), rad/s. */
+DRAWBAR_API double drawbar_rear_axle_speed(const drawbar_tractor *t,
+                                           const drawbar_point *p, double v);
+
 #ifdef __cplusplus
 }
 #endif
