@@ -347,211 +347,278 @@ static void pressure_report(const drawbar_tyre_pressure_result *pr,
                "model's and has not been checked against tyre tests\n");
 }
 
-int cmd_ballast(int argc, char **argv)
-{
+typedef struct {
     cli_args a;
     cli_setup setup;
-    const char *pull_arg = NULL, *front_arg = NULL, *rear_arg = NULL;
-    const char *max_arg = NULL, *share_arg = NULL, *press_arg = NULL;
-    const char *table_arg[2] = {NULL, NULL};
-    cli_args_init(&a, argc, argv, "drawbar ballast");
-    cli_setup_init(&setup);
+    const char *pull_arg, *front_arg, *rear_arg, *max_arg, *share_arg;
+    const char *press_arg, *table_arg[2];
+    int want_pressure;
+    drawbar_tyre_pressure_options po;
+    drawbar_ballast_options o;
+    double F;
+    drawbar_ballast_result r;
+    drawbar_tyre_pressure_result pres;
+    int have_pres;
+} ballast_run;
+
+static int parse_ballast_args(ballast_run *R)
+{
     const cli_opt opts[] = {
-        CLI_VALUE("--pull", &pull_arg),
-        CLI_VALUE("--front-carrier", &front_arg),
-        CLI_VALUE("--rear-ballast", &rear_arg),
-        CLI_VALUE("--max-mass", &max_arg),
-        CLI_VALUE("--min-front-share", &share_arg),
-        CLI_VALUE("--tyre-pressure", &press_arg),
-        CLI_VALUE("--tyre-table-front", &table_arg[0]),
-        CLI_VALUE("--tyre-table-rear", &table_arg[1]),
+        CLI_VALUE("--pull", &R->pull_arg),
+        CLI_VALUE("--front-carrier", &R->front_arg),
+        CLI_VALUE("--rear-ballast", &R->rear_arg),
+        CLI_VALUE("--max-mass", &R->max_arg),
+        CLI_VALUE("--min-front-share", &R->share_arg),
+        CLI_VALUE("--tyre-pressure", &R->press_arg),
+        CLI_VALUE("--tyre-table-front", &R->table_arg[0]),
+        CLI_VALUE("--tyre-table-rear", &R->table_arg[1]),
         CLI_END,
     };
-    int pr = cli_setup_parse(&a, &setup, ballast_usage, opts);
+    int pr = cli_setup_parse(&R->a, &R->setup, ballast_usage, opts);
     if (pr >= 0)
         return pr;
-    if (!pull_arg)
-        return cli_usage_error(&a, "--pull is required, e.g. --pull 27.5kN "
+    if (!R->pull_arg)
+        return cli_usage_error(&R->a, "--pull is required, e.g. --pull 27.5kN "
                                "(see 'drawbar ballast --help')");
-
-    int want_pressure = 1;
-    if (press_arg) {
-        if (!strcmp(press_arg, "on"))
-            want_pressure = 1;
-        else if (!strcmp(press_arg, "off"))
-            want_pressure = 0;
+    R->want_pressure = 1;
+    if (R->press_arg) {
+        if (!strcmp(R->press_arg, "on"))
+            R->want_pressure = 1;
+        else if (!strcmp(R->press_arg, "off"))
+            R->want_pressure = 0;
         else
-            return cli_usage_error(&a, "--tyre-pressure: '%s' is not one of "
-                                   "on, off", press_arg);
+            return cli_usage_error(&R->a, "--tyre-pressure: '%s' is not one "
+                                   "of on, off", R->press_arg);
     }
-    drawbar_tyre_pressure_options po;
-    drawbar_tyre_pressure_options_default(&po);
-    drawbar_ballast_options o;
-    drawbar_ballast_options_default(&o);
-    /* [ballast] of a tractor file (a preset has none) */
-    if (!cli_find_tractor_preset(setup.tractor_arg)) {
-        ballast_ini b;
-        memset(&b, 0, sizeof b);
-        b.file = setup.tractor_arg;
-        int r = ini_parse(setup.tractor_arg, ballast_ini_handler, &b);
-        if (b.err[0]) {
-            cli_error_msg("%s", b.err);
-            return CLI_EXIT_USAGE;
-        }
-        if (r == 0) {
-            if (b.have_front) o.front_arm = b.front;
-            if (b.have_rear) o.rear_arm = b.rear;
-            if (b.have_max) o.max_mass = b.max_mass;
-            if (b.have_share) o.min_front_share = b.min_share;
-            for (int k = 0; k < 2; k++)
-                if (b.have_table[k])
-                    po.table[k] = b.table[k];
-        }
+    return -1;
+}
+
+/* The [ballast] section of a tractor file (a preset has none). */
+static int read_ballast_section(ballast_run *R)
+{
+    if (cli_find_tractor_preset(R->setup.tractor_arg))
+        return -1;
+    ballast_ini b;
+    memset(&b, 0, sizeof b);
+    b.file = R->setup.tractor_arg;
+    int r = ini_parse(R->setup.tractor_arg, ballast_ini_handler, &b);
+    if (b.err[0]) {
+        cli_error_msg("%s", b.err);
+        return CLI_EXIT_USAGE;
     }
+    if (r == 0) {
+        if (b.have_front) R->o.front_arm = b.front;
+        if (b.have_rear) R->o.rear_arm = b.rear;
+        if (b.have_max) R->o.max_mass = b.max_mass;
+        if (b.have_share) R->o.min_front_share = b.min_share;
+        for (int k = 0; k < 2; k++)
+            if (b.have_table[k])
+                R->po.table[k] = b.table[k];
+    }
+    return -1;
+}
+
+/* The ballast and tyre-table options over the file's and the defaults. */
+static int ballast_options(ballast_run *R)
+{
+    cli_args *a = &R->a;
+    drawbar_ballast_options *o = &R->o;
+    drawbar_tyre_pressure_options_default(&R->po);
+    drawbar_ballast_options_default(o);
+    int pr = read_ballast_section(R);
+    if (pr >= 0)
+        return pr;
     for (int k = 0; k < 2; k++) {
         char te[256];
         const char *opt = k ? "--tyre-table-rear" : "--tyre-table-front";
-        if (table_arg[k]
-            && parse_tyre_table(table_arg[k], &po.table[k], te, sizeof te))
-            return cli_usage_error(&a, "%s: %s", opt, te);
+        if (R->table_arg[k]
+            && parse_tyre_table(R->table_arg[k], &R->po.table[k], te, sizeof te))
+            return cli_usage_error(a, "%s: %s", opt, te);
     }
-    if (front_arg && parse_opt(&a, "--front-carrier", front_arg, "length",
-                               &o.front_arm))
+    if ((R->front_arg && parse_opt(a, "--front-carrier", R->front_arg,
+                                   "length", &o->front_arm))
+        || (R->rear_arg && parse_opt(a, "--rear-ballast", R->rear_arg,
+                                     "length", &o->rear_arm))
+        || (R->max_arg && parse_opt(a, "--max-mass", R->max_arg, "mass",
+                                    &o->max_mass))
+        || (R->share_arg && parse_opt(a, "--min-front-share", R->share_arg,
+                                      "ratio", &o->min_front_share)))
         return CLI_EXIT_USAGE;
-    if (rear_arg && parse_opt(&a, "--rear-ballast", rear_arg, "length",
-                              &o.rear_arm))
-        return CLI_EXIT_USAGE;
-    if (max_arg && parse_opt(&a, "--max-mass", max_arg, "mass", &o.max_mass))
-        return CLI_EXIT_USAGE;
-    if (share_arg && parse_opt(&a, "--min-front-share", share_arg, "ratio",
-                               &o.min_front_share))
-        return CLI_EXIT_USAGE;
-    if (!(o.front_arm >= 0.0) || !(o.rear_arm >= 0.0))
-        return cli_usage_error(&a, "ballast positions must be distances >= 0 "
+    if (!(o->front_arm >= 0.0) || !(o->rear_arm >= 0.0))
+        return cli_usage_error(a, "ballast positions must be distances >= 0 "
                                "(ahead of the front axle, behind the rear)");
-    if (!(o.max_mass >= 0.0))
-        return cli_usage_error(&a, "--max-mass: must be positive");
-    if (!(o.min_front_share >= 0.0 && o.min_front_share < 0.95))
-        return cli_usage_error(&a, "--min-front-share: must be from 0 to 95 %%");
+    if (!(o->max_mass >= 0.0))
+        return cli_usage_error(a, "--max-mass: must be positive");
+    if (!(o->min_front_share >= 0.0 && o->min_front_share < 0.95))
+        return cli_usage_error(a, "--min-front-share: must be from 0 to 95 %%");
+    return -1;
+}
 
-    int status = cli_setup_load(&setup);
+/* The tractor and soils, then --pull and --max-mass against them. */
+static int load_ballast_inputs(ballast_run *R)
+{
+    int status = cli_setup_load(&R->setup);
     if (status != CLI_EXIT_OK)
         return status;
-    const drawbar_tractor *t = &setup.tractor;
+    const drawbar_tractor *t = &R->setup.tractor;
     char err[256];
-    double F;
-    if (cli_parse_pull(pull_arg, t->W, &F, err, sizeof err) != 0)
-        return cli_usage_error(&a, "--pull: %s", err);
-    if (!(F > 0.0))
-        return cli_usage_error(&a, "--pull: must be positive");
-    if (o.max_mass > 0.0 && o.max_mass < t->W / DRAWBAR_G - 1e-9)
-        return cli_usage_error(&a, "--max-mass: %.0f kg is below the tractor's "
-                               "%.0f kg", o.max_mass, t->W / DRAWBAR_G);
+    if (cli_parse_pull(R->pull_arg, t->W, &R->F, err, sizeof err) != 0)
+        return cli_usage_error(&R->a, "--pull: %s", err);
+    if (!(R->F > 0.0))
+        return cli_usage_error(&R->a, "--pull: must be positive");
+    if (R->o.max_mass > 0.0 && R->o.max_mass < t->W / DRAWBAR_G - 1e-9)
+        return cli_usage_error(&R->a, "--max-mass: %.0f kg is below the "
+                               "tractor's %.0f kg", R->o.max_mass,
+                               t->W / DRAWBAR_G);
+    return -1;
+}
 
-    drawbar_solver *ws = drawbar_solver_alloc(NULL);
-    if (!ws) {
-        cli_error_msg("out of memory");
-        return CLI_EXIT_INTERNAL;
+/* Each axle's pressure range exists: -1, else the exit status. */
+static int check_pressure_ranges(const ballast_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
+    for (int k = 0; k < 2; k++) {
+        double lo, hi;
+        int from;
+        if (drawbar_tyre_pressure_range(t, NULL, k, &R->po, &lo, &hi, &from)
+            != DRAWBAR_ERANGE)
+            continue;
+        const drawbar_tyre_load_table *tb = &R->po.table[k];
+        if (from)
+            cli_error_msg("%s: one %s tyre carries at most %.0f kg (at %.2f "
+                          "bar), its static wheel load is %.0f kg: the tyre "
+                          "is overloaded",
+                          k ? "--tyre-table-rear" : "--tyre-table-front",
+                          k ? "rear" : "front",
+                          tb->load[tb->npoints - 1] / DRAWBAR_G,
+                          tb->pressure[tb->npoints - 1] * 1e-5,
+                          drawbar_static_wheel_load(t, k) / DRAWBAR_G);
+        else
+            cli_error_msg("tyre pressure: the %s tyres' least pressure %.2f "
+                          "bar is above the maximum %.2f bar",
+                          k ? "rear" : "front", lo * 1e-5, hi * 1e-5);
+        return CLI_EXIT_USAGE;
     }
-    drawbar_ballast_result r;
-    int rc = drawbar_ballast_advice(ws, t, &setup.soil_front, &setup.soil_rear,
-                                    F, &o, &r);
+    return -1;
+}
+
+/* The ballast advice, then the tyre-pressure advice, before anything is
+ * printed: an error leaves no partial report. */
+static int advise_all(ballast_run *R, drawbar_solver *ws)
+{
+    const cli_setup *su = &R->setup;
+    const drawbar_tractor *t = &su->tractor;
+    int rc = drawbar_ballast_advice(ws, t, &su->soil_front, &su->soil_rear,
+                                    R->F, &R->o, &R->r);
     if (rc == DRAWBAR_ENOEQUIL) {
-        drawbar_solver_free(ws);
         cli_error_msg("no equilibrium: the pull of %.1f kN is above the "
-                      "traction limit at every static split", F * 1e-3);
+                      "traction limit at every static split", R->F * 1e-3);
         return CLI_EXIT_NOEQUIL;
     }
-    if (rc != DRAWBAR_OK) {
-        drawbar_solver_free(ws);
+    if (rc != DRAWBAR_OK)
         return cli_status_exit(rc, "ballast");
-    }
-    /* The tyre-pressure advice, before anything is printed: an error
-     * leaves no partial report. */
-    drawbar_tyre_pressure_result pres;
-    int have_pres = 0;
-    if (want_pressure && t->wheel_model == DRAWBAR_WHEEL_WONG_REECE) {
-        for (int k = 0; k < 2; k++) {
-            double lo, hi;
-            int from;
-            if (drawbar_tyre_pressure_range(t, NULL, k, &po, &lo, &hi, &from)
-                == DRAWBAR_ERANGE) {
-                const drawbar_tyre_load_table *tb = &po.table[k];
-                drawbar_solver_free(ws);
-                if (from)
-                    cli_error_msg("%s: one %s tyre carries at most %.0f kg "
-                                  "(at %.2f bar), its static wheel load is "
-                                  "%.0f kg: the tyre is overloaded",
-                                  k ? "--tyre-table-rear" : "--tyre-table-front",
-                                  k ? "rear" : "front",
-                                  tb->load[tb->npoints - 1] / DRAWBAR_G,
-                                  tb->pressure[tb->npoints - 1] * 1e-5,
-                                  0.5 * t->W * (k ? t->K_M : 1.0 - t->K_M)
-                                      / DRAWBAR_G);
-                else
-                    cli_error_msg("tyre pressure: the %s tyres' least pressure "
-                                  "%.2f bar is above the maximum %.2f bar",
-                                  k ? "rear" : "front", lo * 1e-5, hi * 1e-5);
-                return CLI_EXIT_USAGE;
-            }
-        }
-        rc = drawbar_tyre_pressure_advice(ws, t, &setup.soil_front,
-                                          &setup.soil_rear, F, &po, &pres);
-        if (rc == DRAWBAR_OK) {
-            have_pres = 1;
-        } else if (rc != DRAWBAR_ENOEQUIL) {
-            drawbar_solver_free(ws);
-            return cli_status_exit(rc, "ballast: tyre pressure");
-        }
-    }
-    drawbar_solver_free(ws);
+    if (!R->want_pressure || t->wheel_model != DRAWBAR_WHEEL_WONG_REECE)
+        return -1;
+    int pr = check_pressure_ranges(R);
+    if (pr >= 0)
+        return pr;
+    rc = drawbar_tyre_pressure_advice(ws, t, &su->soil_front, &su->soil_rear,
+                                      R->F, &R->po, &R->pres);
+    if (rc == DRAWBAR_OK)
+        R->have_pres = 1;
+    else if (rc != DRAWBAR_ENOEQUIL)
+        return cli_status_exit(rc, "ballast: tyre pressure");
+    return -1;
+}
 
+static void ballast_table(const ballast_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
+    const drawbar_ballast_result *r = &R->r;
     printf("drawbar ballast: tractor %s on %s, F_DP = %.2f kN (%.3f W)\n",
-           setup.tractor_arg, setup.soil_front_name, F * 1e-3, F / t->W);
+           R->setup.tractor_arg, R->setup.soil_front_name, R->F * 1e-3,
+           R->F / t->W);
     printf("\n  %-24s %10s  %8s  %6s  %8s  %8s  %8s\n", "", "mass",
            "front", "K_M", "s_f", "s_r", "eta_T");
-    row("current", t, r.current_status, &r.current);
+    row("current", t, r->current_status, &r->current);
     drawbar_tractor topt = *t;
-    topt.K_M = r.K_M_opt;
-    row("optimum split, same mass", &topt, r.optimum_status, &r.optimum);
+    topt.K_M = r->K_M_opt;
+    row("optimum split, same mass", &topt, r->optimum_status, &r->optimum);
     char lbl[64];
-    if (r.front.useful) {
-        snprintf(lbl, sizeof lbl, "front ballast +%.0f kg", r.front.mass);
-        row(lbl, &r.front.tractor, r.front.status, &r.front.point);
+    if (r->front.useful) {
+        snprintf(lbl, sizeof lbl, "front ballast +%.0f kg", r->front.mass);
+        row(lbl, &r->front.tractor, r->front.status, &r->front.point);
     }
-    if (r.rear.useful) {
-        snprintf(lbl, sizeof lbl, "rear ballast +%.0f kg", r.rear.mass);
-        row(lbl, &r.rear.tractor, r.rear.status, &r.rear.point);
+    if (r->rear.useful) {
+        snprintf(lbl, sizeof lbl, "rear ballast +%.0f kg", r->rear.mass);
+        row(lbl, &r->rear.tractor, r->rear.status, &r->rear.point);
     }
-    if (1.0 - t->K_M < o.min_front_share)
+}
+
+static void ballast_report(const ballast_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
+    const drawbar_ballast_result *r = &R->r;
+    const drawbar_ballast_options *o = &R->o;
+    ballast_table(R);
+    if (1.0 - t->K_M < o->min_front_share)
         printf("\n  note: the current front share %.1f %% is below the "
                "steering limit of %.0f %%\n", 100.0 * (1.0 - t->K_M),
-               100.0 * o.min_front_share);
-    if (!r.front.useful && !r.rear.useful)
+               100.0 * o->min_front_share);
+    if (!r->front.useful && !r->rear.useful)
         printf("\nThe current split is the optimum: no ballast needed.\n");
     char pos[96];
-    if (r.front.useful) {
+    if (r->front.useful) {
         snprintf(pos, sizeof pos, "%.2f m ahead of the front axle",
-                 o.front_arm);
-        advise("Front weight carrier", pos, &r.front, &r, &o);
+                 o->front_arm);
+        advise("Front weight carrier", pos, &r->front, r, o);
     }
-    if (r.rear.useful) {
-        if (o.rear_arm > 0.0)
+    if (r->rear.useful) {
+        if (o->rear_arm > 0.0)
             snprintf(pos, sizeof pos, "%.2f m behind the rear axle",
-                     o.rear_arm);
+                     o->rear_arm);
         else
             snprintf(pos, sizeof pos, "at the rear axle");
-        advise("Rear ballast", pos, &r.rear, &r, &o);
+        advise("Rear ballast", pos, &r->rear, r, o);
     }
-    if (have_pres)
-        pressure_report(&pres, &po);
-    else if (want_pressure && t->wheel_model != DRAWBAR_WHEEL_WONG_REECE)
+    if (R->have_pres)
+        pressure_report(&R->pres, &R->po);
+    else if (R->want_pressure && t->wheel_model != DRAWBAR_WHEEL_WONG_REECE)
         printf("\nTyre pressure: no advice with the %s tyre model: the "
                "inflation pressure acts through the flexible tyre of the "
                "Wong-Reece wheel (--wheel-model wong-reece)\n",
                drawbar_wheel_model_name(t->wheel_model));
-    else if (want_pressure)
+    else if (R->want_pressure)
         printf("\nTyre pressure: no pressure in the allowed ranges gives an "
                "equilibrium at this pull\n");
-    return cli_finish_stdout(CLI_EXIT_OK);
+}
+
+int cmd_ballast(int argc, char **argv)
+{
+    ballast_run *R = calloc(1, sizeof *R);
+    if (!R) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    cli_args_init(&R->a, argc, argv, "drawbar ballast");
+    cli_setup_init(&R->setup);
+    int status = parse_ballast_args(R);
+    if (status < 0)
+        status = ballast_options(R);
+    if (status < 0)
+        status = load_ballast_inputs(R);
+    drawbar_solver *ws = NULL;
+    if (status < 0 && !(ws = drawbar_solver_alloc(NULL))) {
+        cli_error_msg("out of memory");
+        status = CLI_EXIT_INTERNAL;
+    }
+    if (status < 0)
+        status = advise_all(R, ws);
+    drawbar_solver_free(ws);
+    if (status < 0) {
+        ballast_report(R);
+        status = cli_finish_stdout(CLI_EXIT_OK);
+    }
+    free(R);
+    return status;
 }

@@ -1889,6 +1889,11 @@ DRAWBAR_API int drawbar_drive_compare(drawbar_solver *ws, const drawbar_tractor 
 DRAWBAR_API double drawbar_rear_axle_speed(const drawbar_tractor *t,
                                            const drawbar_point *p, double v);
 
+/* The static load of one wheel of an axle (0 front, 1 rear) of *t at
+ * rest on level ground: half the axle's share of the weight,
+ * 0.5 W (1 - K_M) front, 0.5 W K_M rear, N. */
+DRAWBAR_API double drawbar_static_wheel_load(const drawbar_tractor *t, int axle);
+
 #ifdef __cplusplus
 }
 #endif

@@ -79,10 +79,26 @@ static void test_drive_compare(void **state)
     drawbar_solver_free(ws);
 }
 
+/* The static wheel loads carry the weight, in the split K_M. */
+static void test_static_wheel_load(void **state)
+{
+    (void)state;
+    drawbar_tractor t;
+    assert_int_equal(drawbar_tractor_preset_get("standard", &t), DRAWBAR_OK);
+    for (double K_M = 0.3; K_M < 0.81; K_M += 0.1) {
+        t.K_M = K_M;
+        double f = drawbar_static_wheel_load(&t, 0), r = drawbar_static_wheel_load(&t, 1);
+        assert_true(f > 0.0 && r > 0.0);
+        assert_close(2.0 * (f + r), t.W, 1e-9 * t.W);
+        assert_close(r / (f + r), K_M, 1e-12);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_drive_compare),
+        cmocka_unit_test(test_static_wheel_load),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
