@@ -71,8 +71,7 @@ static void model_list(char *buf, size_t len)
 /* 1 when model m can run on both soils (the cone-index models need CI). */
 static int model_usable(int m, const cli_setup *s)
 {
-    return m == DRAWBAR_WHEEL_WONG_REECE
-           || (s->soil_front.CI > 0.0 && s->soil_rear.CI > 0.0);
+    return drawbar_wheel_model_usable(m, &s->soil_front, &s->soil_rear);
 }
 
 /* The soil (name) that lacks CI, for messages. */
@@ -272,183 +271,212 @@ static void print_summary(FILE *f, int format, const compare_run *runs,
     }
 }
 
-int cmd_compare(int argc, char **argv)
-{
+typedef struct {
     cli_args a;
     cli_setup setup;
-    const char *models_arg = NULL, *points_arg = NULL, *max_arg = NULL;
-    const char *max_arg2 = NULL, *output_arg = NULL, *plot_arg = NULL;
-    const char *format_arg = NULL;
-    cli_args_init(&a, argc, argv, "drawbar compare");
-    cli_setup_init(&setup);
+    const char *models_arg, *points_arg, *max_arg, *max_arg2, *output_arg;
+    const char *plot_arg, *format_arg;
+    int models[DRAWBAR_WHEEL_NMODELS];
+    int nmodels, format;
+    long npoints;
+    double F_max;
+    compare_run runs[DRAWBAR_WHEEL_NMODELS];
+} compare_cmd;
 
+static int parse_compare_args(compare_cmd *C)
+{
+    cli_args *a = &C->a;
     const cli_opt opts[] = {
-        CLI_VALUE("--models", &models_arg),
-        CLI_VALUE("--points", &points_arg),
-        CLI_VALUE("--pull-max", &max_arg),
-        CLI_VALUE("--max-pull", &max_arg2),
-        CLI_VALUE("--output", &output_arg),
-        CLI_VALUE("--plot", &plot_arg),
-        CLI_VALUE("--format", &format_arg),
+        CLI_VALUE("--models", &C->models_arg),
+        CLI_VALUE("--points", &C->points_arg),
+        CLI_VALUE("--pull-max", &C->max_arg),
+        CLI_VALUE("--max-pull", &C->max_arg2),
+        CLI_VALUE("--output", &C->output_arg),
+        CLI_VALUE("--plot", &C->plot_arg),
+        CLI_VALUE("--format", &C->format_arg),
         CLI_END,
     };
-    int pr = cli_setup_parse(&a, &setup, compare_usage, opts);
+    int pr = cli_setup_parse(a, &C->setup, compare_usage, opts);
     if (pr >= 0)
         return pr;
-    if (setup.wheel_model_arg)
-        return cli_usage_error(&a, "--wheel-model does not apply: give the "
+    if (C->setup.wheel_model_arg)
+        return cli_usage_error(a, "--wheel-model does not apply: give the "
                                "models to compare with --models, e.g. "
                                "--models wong-reece,brixius");
-    if (max_arg && max_arg2)
-        return cli_usage_error(&a, "--pull-max and --max-pull are the same "
+    if (C->max_arg && C->max_arg2)
+        return cli_usage_error(a, "--pull-max and --max-pull are the same "
                                "option: give one");
-    if (!max_arg)
-        max_arg = max_arg2;
-
-    int models[DRAWBAR_WHEEL_NMODELS];
-    int nmodels = 0;
-    if (models_arg) {
-        nmodels = parse_models(&a, models_arg, models);
-        if (nmodels < 0)
-            return CLI_EXIT_USAGE;
-    }
-    long npoints;
-    int format = CLI_FORMAT_TEXT;
-    if (format_arg && cli_parse_format(format_arg, 7u, &format) != 0)
-        return cli_usage_error(&a, "--format: '%s' is not one of text, csv, "
-                               "json", format_arg);
-    if ((pr = cli_points_option(&a, points_arg, &npoints)) >= 0)
+    if (!C->max_arg)
+        C->max_arg = C->max_arg2;
+    if (C->models_arg
+        && (C->nmodels = parse_models(a, C->models_arg, C->models)) < 0)
+        return CLI_EXIT_USAGE;
+    C->format = CLI_FORMAT_TEXT;
+    if (C->format_arg && cli_parse_format(C->format_arg, 7u, &C->format) != 0)
+        return cli_usage_error(a, "--format: '%s' is not one of text, csv, "
+                               "json", C->format_arg);
+    if ((pr = cli_points_option(a, C->points_arg, &C->npoints)) >= 0)
         return pr;
-    if (plot_arg && !cli_plot_device(plot_arg))
-        return cli_usage_error(&a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", plot_arg);
+    if (C->plot_arg && !cli_plot_device(C->plot_arg))
+        return cli_usage_error(a, "--plot: '%s': the file name must end in "
+                               ".svg, .png or .pdf", C->plot_arg);
+    return -1;
+}
 
-    /* The tractor file's wheel_model is replaced by each model in turn;
-     * loading as Wong-Reece keeps cli_setup_load's cone-index check (for
-     * the file's model) out of the way: the models are checked below. */
-    setup.wheel_model_arg = "wong-reece";
-    int status = cli_setup_load(&setup);
-    if (status != CLI_EXIT_OK)
-        return status;
-
-    char list[160];
-    model_list(list, sizeof list);
-    if (nmodels == 0) {
+/* The models to compare: those given (each must suit the soils), or every
+ * model the soils allow. */
+static int select_models(compare_cmd *C)
+{
+    const cli_setup *s = &C->setup;
+    if (C->nmodels == 0) {
         for (int m = 0; m < DRAWBAR_WHEEL_NMODELS; m++)
-            if (model_usable(m, &setup))
-                models[nmodels++] = m;
-        if (nmodels < DRAWBAR_WHEEL_NMODELS)
+            if (model_usable(m, s))
+                C->models[C->nmodels++] = m;
+        if (C->nmodels < DRAWBAR_WHEEL_NMODELS)
             fprintf(stderr, "drawbar compare: note: soil %s has no cone index "
                     "CI: the cone-index models (brixius, wismer-luth, zoz, "
                     "schreiber) are left out; add CI to the soil file or "
-                    "--set CI=800kPa\n", soil_without_ci(&setup));
-    } else {
-        for (int i = 0; i < nmodels; i++) {
-            if (!model_usable(models[i], &setup)) {
-                cli_error_msg("compare: --models: %s: the %s tyre model needs "
-                              "the soil's cone index CI, which soil %s does "
-                              "not give: add CI to the soil file or --set "
-                              "CI=800kPa, or leave %s out (the Wong-Reece "
-                              "wheel needs no CI)",
-                              drawbar_wheel_model_name(models[i]),
-                              drawbar_wheel_model_name(models[i]),
-                              soil_without_ci(&setup),
-                              drawbar_wheel_model_name(models[i]));
-                return CLI_EXIT_USAGE;
-            }
-        }
+                    "--set CI=800kPa\n", soil_without_ci(s));
+        return -1;
     }
+    for (int i = 0; i < C->nmodels; i++) {
+        if (model_usable(C->models[i], s))
+            continue;
+        const char *name = drawbar_wheel_model_name(C->models[i]);
+        cli_error_msg("compare: --models: %s: the %s tyre model needs the "
+                      "soil's cone index CI, which soil %s does not give: add "
+                      "CI to the soil file or --set CI=800kPa, or leave %s out "
+                      "(the Wong-Reece wheel needs no CI)", name, name,
+                      soil_without_ci(s), name);
+        return CLI_EXIT_USAGE;
+    }
+    return -1;
+}
 
-    char err[512];
-    double F_max;
-    if ((pr = cli_max_pull_option(&a, "--pull-max", max_arg, setup.tractor.W,
-                                  &F_max)) >= 0)
-        return pr;
+/* A model's curve failed with rc: the message and the exit status. */
+static int model_failed(compare_cmd *C, drawbar_solver *solver, int failed,
+                        int rc)
+{
+    const char *name = drawbar_wheel_model_name(C->models[failed]);
+    char what[96];
+    snprintf(what, sizeof what, "compare: model %s", name);
+    if (rc != DRAWBAR_ENOEQUIL || !(C->F_max > 0))
+        return cli_status_exit(rc, what);
+    drawbar_tractor tm = C->setup.tractor;
+    tm.wheel_model = C->models[failed];
+    drawbar_point lim;
+    if (drawbar_traction_limit(solver, &tm, &C->setup.soil_front,
+                               &C->setup.soil_rear, &lim) != DRAWBAR_OK)
+        return cli_status_exit(rc, what);
+    cli_error_msg("compare: model %s: no equilibrium: %.2f kN is above its "
+                  "traction limit of %.2f kN (F_DP/W = %.3f): lower --pull-max "
+                  "or leave %s out", name, C->F_max * 1e-3, lim.F_DP * 1e-3,
+                  lim.F_DP_over_W, name);
+    return CLI_EXIT_NOEQUIL;
+}
 
+/* Every model first: any failure ends the command before anything is
+ * written. */
+static int solve_models(compare_cmd *C)
+{
     drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    compare_run runs[DRAWBAR_WHEEL_NMODELS];
-    memset(runs, 0, sizeof runs);
-    int nruns = nmodels;
     if (!solver) {
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    /* Every model first: any failure ends the command before anything is
-     * written. */
-    int failed;
-    int rc = cli_compare_curves(solver, &setup.tractor, &setup.soil_front,
-                                &setup.soil_rear, models, nmodels,
-                                (int)npoints, F_max, runs, &failed);
+    int failed, status = -1;
+    int rc = cli_compare_curves(solver, &C->setup.tractor, &C->setup.soil_front,
+                                &C->setup.soil_rear, C->models, C->nmodels,
+                                (int)C->npoints, C->F_max, C->runs, &failed);
     if (rc == DRAWBAR_ENOMEM) {
-        drawbar_solver_free(solver);
+        cli_error_msg("out of memory");
+        status = CLI_EXIT_INTERNAL;
+    } else if (rc != DRAWBAR_OK) {
+        status = model_failed(C, solver, failed, rc);
+    }
+    drawbar_solver_free(solver);
+    return status;
+}
+
+static void write_compare_csv(FILE *f, const compare_cmd *C)
+{
+    fputs("model,", f);
+    cli_point_csv_header(f, 0);
+    for (int j = 0; j < C->nmodels; j++) {
+        for (long i = 0; i < C->npoints; i++) {
+            fprintf(f, "%s,", drawbar_wheel_model_name(C->runs[j].model));
+            cli_point_csv_row(f, &C->runs[j].pts[i], NULL);
+        }
+    }
+}
+
+static int plot_models(const compare_cmd *C)
+{
+    cli_compare_series series[DRAWBAR_WHEEL_NMODELS];
+    for (int j = 0; j < C->nmodels; j++) {
+        series[j].name = drawbar_wheel_model_name(C->runs[j].model);
+        series[j].pts = C->runs[j].pts;
+        series[j].n = (size_t)C->npoints;
+        series[j].info = &C->runs[j].info;
+    }
+    char title[512], err[512];
+    cli_setup_title(&C->setup, "tyre models: ", title, sizeof title);
+    fflush(stdout);
+    if (cli_plot_compare(C->plot_arg, series, (size_t)C->nmodels, title, err,
+                         sizeof err) != 0) {
+        cli_error_msg("%s", err);
+        return CLI_EXIT_WRITE;
+    }
+    return CLI_EXIT_OK;
+}
+
+static int output_compare(compare_cmd *C)
+{
+    char err[512];
+    cli_outfile o;
+    if (C->output_arg) {
+        if (cli_outfile_open(&o, C->output_arg, CLI_OUTFILE_STREAM, err,
+                             sizeof err) != 0) {
+            cli_error_msg("%s", err);
+            return CLI_EXIT_WRITE;
+        }
+        write_compare_csv(o.f, C);
+    }
+    if (!(C->output_arg && strcmp(C->output_arg, "-") == 0))
+        print_summary(stdout, C->format, C->runs, C->nmodels, C->npoints,
+                      C->F_max, &C->setup);
+    int status = C->plot_arg ? plot_models(C) : CLI_EXIT_OK;
+    if (C->output_arg)
+        status = cli_output_finish(&o, status);
+    return cli_finish_stdout(status);
+}
+
+int cmd_compare(int argc, char **argv)
+{
+    compare_cmd *C = calloc(1, sizeof *C);
+    if (!C) {
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    if (rc != DRAWBAR_OK) {
-        const char *name = drawbar_wheel_model_name(models[failed]);
-        char what[96];
-        snprintf(what, sizeof what, "compare: model %s", name);
-        if (rc == DRAWBAR_ENOEQUIL && F_max > 0) {
-            drawbar_tractor tm = setup.tractor;
-            tm.wheel_model = models[failed];
-            drawbar_point lim;
-            int rl = drawbar_traction_limit(solver, &tm, &setup.soil_front,
-                                            &setup.soil_rear, &lim);
-            drawbar_solver_free(solver);
-            if (rl != DRAWBAR_OK)
-                return cli_status_exit(rc, what);
-            cli_error_msg("compare: model %s: no equilibrium: %.2f kN is "
-                          "above its traction limit of %.2f kN (F_DP/W = "
-                          "%.3f): lower --pull-max or leave %s out", name,
-                          F_max * 1e-3, lim.F_DP * 1e-3, lim.F_DP_over_W,
-                          name);
-            return CLI_EXIT_NOEQUIL;
-        }
-        drawbar_solver_free(solver);
-        return cli_status_exit(rc, what);
+    cli_args_init(&C->a, argc, argv, "drawbar compare");
+    cli_setup_init(&C->setup);
+    int status = parse_compare_args(C);
+    /* The tractor file's wheel_model is replaced by each model in turn;
+     * loading as Wong-Reece keeps cli_setup_load's cone-index check (for
+     * the file's model) out of the way: the models are checked below. */
+    if (status < 0) {
+        C->setup.wheel_model_arg = "wong-reece";
+        if ((status = cli_setup_load(&C->setup)) == CLI_EXIT_OK)
+            status = select_models(C);
     }
-    drawbar_solver_free(solver);
-
-    status = CLI_EXIT_OK;
-    cli_outfile o;
-    if (output_arg) {
-        if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, err,
-                             sizeof err) != 0) {
-            cli_error_msg("%s", err);
-            free_runs(runs, nruns);
-            return CLI_EXIT_WRITE;
-        }
-        fputs("model,", o.f);
-        cli_point_csv_header(o.f, 0);
-        for (int j = 0; j < nruns; j++) {
-            for (long i = 0; i < npoints; i++) {
-                fprintf(o.f, "%s,", drawbar_wheel_model_name(runs[j].model));
-                cli_point_csv_row(o.f, &runs[j].pts[i], NULL);
-            }
-        }
-    }
-    if (!(output_arg && strcmp(output_arg, "-") == 0))
-        print_summary(stdout, format, runs, nruns, npoints, F_max, &setup);
-
-    if (plot_arg) {
-        cli_compare_series series[DRAWBAR_WHEEL_NMODELS];
-        for (int j = 0; j < nruns; j++) {
-            series[j].name = drawbar_wheel_model_name(runs[j].model);
-            series[j].pts = runs[j].pts;
-            series[j].n = (size_t)npoints;
-            series[j].info = &runs[j].info;
-        }
-        char title[512];
-        cli_setup_title(&setup, "tyre models: ", title, sizeof title);
-        fflush(stdout);
-        if (cli_plot_compare(plot_arg, series, (size_t)nruns, title, err,
-                             sizeof err) != 0) {
-            cli_error_msg("%s", err);
-            status = CLI_EXIT_WRITE;
-        }
-    }
-    if (output_arg)
-        status = cli_output_finish(&o, status);
-    free_runs(runs, nruns);
-    return cli_finish_stdout(status);
+    if (status < 0)
+        status = cli_max_pull_option(&C->a, "--pull-max", C->max_arg,
+                                     C->setup.tractor.W, &C->F_max);
+    if (status < 0)
+        status = solve_models(C);
+    if (status < 0)
+        status = output_compare(C);
+    free_runs(C->runs, C->nmodels);
+    free(C);
+    return status;
 }

@@ -1894,6 +1894,13 @@ DRAWBAR_API double drawbar_rear_axle_speed(const drawbar_tractor *t,
  * 0.5 W (1 - K_M) front, 0.5 W K_M rear, N. */
 DRAWBAR_API double drawbar_static_wheel_load(const drawbar_tractor *t, int axle);
 
+/* 1 when the wheel model (enum drawbar_wheel_model) can run on both soils:
+ * the Wong-Reece wheel always, the cone-index models only where both soils
+ * give a cone index CI > 0; 0 otherwise. */
+DRAWBAR_API int drawbar_wheel_model_usable(int model,
+                                           const drawbar_soil *soil_front,
+                                           const drawbar_soil *soil_rear);
+
 #ifdef __cplusplus
 }
 #endif

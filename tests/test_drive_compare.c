@@ -94,11 +94,29 @@ static void test_static_wheel_load(void **state)
     }
 }
 
+/* The cone-index models need CI under both axles; Wong-Reece never does. */
+static void test_wheel_model_usable(void **state)
+{
+    (void)state;
+    drawbar_soil with, without;
+    assert_int_equal(drawbar_soil_preset_get("lete-sand", &without), DRAWBAR_OK);
+    without.CI = 0.0;
+    with = without;
+    with.CI = 800e3;
+    for (int m = 0; m < DRAWBAR_WHEEL_NMODELS; m++) {
+        int needs_ci = m != DRAWBAR_WHEEL_WONG_REECE;
+        assert_int_equal(drawbar_wheel_model_usable(m, &with, &with), 1);
+        assert_int_equal(drawbar_wheel_model_usable(m, &without, &with), !needs_ci);
+        assert_int_equal(drawbar_wheel_model_usable(m, &with, &without), !needs_ci);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_drive_compare),
         cmocka_unit_test(test_static_wheel_load),
+        cmocka_unit_test(test_wheel_model_usable),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
