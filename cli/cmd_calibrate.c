@@ -443,8 +443,9 @@ static int build_obs(run *R)
             if (R->d.has[CLI_COL_ETA_T]) {
                 ob->y[DRAWBAR_CH_ETA_T] = row->v[CLI_COL_ETA_T];
             } else {
-                double eta = ob->F_DP * row->v[CLI_COL_V]
-                           / (row->v[CLI_COL_M_E] * row->v[CLI_COL_OMEGA_E]);
+                double eta = drawbar_calib_eta_measured(
+                    ob->F_DP, row->v[CLI_COL_V], row->v[CLI_COL_M_E],
+                    row->v[CLI_COL_OMEGA_E]);
                 if (!(eta > 0 && eta <= 1)) {
                     cli_error_msg("%s:%d: columns v, M_e, omega_e: eta_T = F_DP v "
                                   "/ (M_e omega_e) = %.4g is outside (0, 1]: "
@@ -470,28 +471,35 @@ static int build_obs(run *R)
     return CLI_EXIT_OK;
 }
 
-/* Everything up to a checked spec; no output yet. */
-static int prepare(run *R, cli_args *a)
+/* The kind of data; for single-wheel data --radius and --width. */
+static int prepare_kind(run *R, cli_args *a)
 {
     options *o = &R->o;
     char err[1024];
     if (!o->data)
         return cli_usage_error(a, "--data is required (see '%s --help')", a->cmd);
     R->kind = (o->radius || o->width) ? DRAWBAR_CALIB_WHEEL : DRAWBAR_CALIB_TRACTOR;
-    if (R->kind == DRAWBAR_CALIB_WHEEL) {
-        if (o->ntractors)
-            return cli_usage_error(a, "--tractor and --radius/--width exclude "
-                                   "each other: tractor tests or single-wheel data");
-        if (!o->radius || !o->width)
-            return cli_usage_error(a, "single-wheel data need both --radius and "
-                                   "--width");
-        if (cli_parse_quantity(o->radius, "length", &R->r, err, sizeof err) != 0)
-            return cli_usage_error(a, "--radius: %s", err);
-        if (cli_parse_quantity(o->width, "length", &R->b, err, sizeof err) != 0)
-            return cli_usage_error(a, "--width: %s", err);
-        if (!(R->r > 0) || !(R->b > 0))
-            return cli_usage_error(a, "--radius and --width must be positive");
-    }
+    if (R->kind != DRAWBAR_CALIB_WHEEL)
+        return -1;
+    if (o->ntractors)
+        return cli_usage_error(a, "--tractor and --radius/--width exclude "
+                               "each other: tractor tests or single-wheel data");
+    if (!o->radius || !o->width)
+        return cli_usage_error(a, "single-wheel data need both --radius and "
+                               "--width");
+    if (cli_parse_quantity(o->radius, "length", &R->r, err, sizeof err) != 0)
+        return cli_usage_error(a, "--radius: %s", err);
+    if (cli_parse_quantity(o->width, "length", &R->b, err, sizeof err) != 0)
+        return cli_usage_error(a, "--width: %s", err);
+    if (!(R->r > 0) || !(R->b > 0))
+        return cli_usage_error(a, "--radius and --width must be positive");
+    return -1;
+}
+
+/* --plot-format and whether figures can be drawn at all. */
+static int prepare_plots(run *R, cli_args *a)
+{
+    options *o = &R->o;
     if (!o->no_plots && !cli_plot_device("x.svg"))
         o->no_plots = 1;
     char probe[32];
@@ -503,9 +511,15 @@ static int prepare(run *R, cli_args *a)
     if (!o->no_plots && !cli_plot_device(probe))
         return cli_usage_error(a, "--plot-format %s: no PLplot driver installed",
                                o->plot_format);
+    return -1;
+}
 
-    if (cli_testdata_read(o->data, R->kind == DRAWBAR_CALIB_TRACTOR
-                                       ? CLI_DATA_TRACTOR : CLI_DATA_WHEEL,
+/* The data file and its tests. */
+static int read_data(run *R)
+{
+    char err[1024];
+    if (cli_testdata_read(R->o.data, R->kind == DRAWBAR_CALIB_TRACTOR
+                                         ? CLI_DATA_TRACTOR : CLI_DATA_WHEEL,
                           &R->d, err, sizeof err) != 0) {
         cli_error_msg("%s", err);
         return CLI_EXIT_USAGE;
@@ -523,19 +537,19 @@ static int prepare(run *R, cli_args *a)
         R->ntests = 1;
         strcpy(R->ids[0], "data");
     }
-    int rc;
-    if (R->kind == DRAWBAR_CALIB_TRACTOR && (rc = load_tractors(R, a)) != 0)
-        return rc;
+    return -1;
+}
 
-    /* start soil */
+/* The start soil: --soil, else the library's default for the kind. */
+static int load_start_soil(run *R, cli_args *a)
+{
     const drawbar_tractor_preset *tp =
         R->kind == DRAWBAR_CALIB_TRACTOR ? cli_find_tractor_preset(R->tractor_names[0])
                                          : NULL;
-    R->soil_name = o->soil ? o->soil
-                 : R->kind == DRAWBAR_CALIB_WHEEL ? "lete-sand"
-                 : tp && tp->default_soil && tp->default_soil[0] ? tp->default_soil
-                 : "tilled-loam";
-    if (o->validate && !o->soil)
+    R->soil_name = R->o.soil ? R->o.soil
+                 : drawbar_calib_default_soil(R->kind, tp ? tp->default_soil
+                                                          : NULL);
+    if (R->o.validate && !R->o.soil)
         return cli_usage_error(a, "--soil is required: the soil to validate");
     cli_error e;
     memset(&e, 0, sizeof e);
@@ -543,17 +557,24 @@ static int prepare(run *R, cli_args *a)
         print_cli_error(&e);
         return CLI_EXIT_USAGE;
     }
+    return -1;
+}
+
+/* The --set overrides on the soil and the tractors, then their checks. */
+static int apply_sets(run *R)
+{
+    const options *o = &R->o;
+    cli_error e;
+    memset(&e, 0, sizeof e);
     for (int i = 0; i < o->nsets; i++) {
         drawbar_soil scratch = R->soil;
         drawbar_tractor st;
         (void)drawbar_tractor_preset_get("standard", &st);
-        if (R->kind == DRAWBAR_CALIB_TRACTOR) {
-            for (int t = 0; t < R->ntests; t++) {
-                drawbar_soil s1 = R->soil, s2 = R->soil;
-                if (cli_apply_set(o->sets[i], &R->tractors[t], &s1, &s2, &e) != 0) {
-                    print_cli_error(&e);
-                    return CLI_EXIT_USAGE;
-                }
+        for (int t = 0; R->kind == DRAWBAR_CALIB_TRACTOR && t < R->ntests; t++) {
+            drawbar_soil s1 = R->soil, s2 = R->soil;
+            if (cli_apply_set(o->sets[i], &R->tractors[t], &s1, &s2, &e) != 0) {
+                print_cli_error(&e);
+                return CLI_EXIT_USAGE;
             }
         }
         if (cli_apply_set(o->sets[i], &st, &R->soil, &scratch, &e) != 0) {
@@ -571,9 +592,13 @@ static int prepare(run *R, cli_args *a)
             cli_error_msg("tractor %s: %s", R->tractor_names[t], msg);
             return CLI_EXIT_USAGE;
         }
-    if ((rc = build_obs(R)) != 0)
-        return rc;
+    return -1;
+}
 
+/* The spec from the data and the options that need no parsing. */
+static void base_spec(run *R)
+{
+    const options *o = &R->o;
     drawbar_calib_spec *sp = &R->spec;
     drawbar_calib_default(sp);
     sp->kind = R->kind;
@@ -589,9 +614,14 @@ static int prepare(run *R, cli_args *a)
         sp->starts = (int)o->starts;
     sp->threads = (int)o->threads;
     sp->profile = !o->no_profile;
-    if (o->validate)
-        sp->fit = 0u;
+    sp->fit = o->validate ? 0u : drawbar_calib_default_fit(R->kind);
+}
 
+/* --fit and --channels (default: every wheel channel in the data). */
+static int parse_fit_channels(run *R, cli_args *a)
+{
+    const options *o = &R->o;
+    drawbar_calib_spec *sp = &R->spec;
     list_ctx lc = {a, 0u, R->kind, &R->d};
     if (o->fit) {
         int n = split_list(o->fit, fit_name, &lc);
@@ -600,10 +630,6 @@ static int prepare(run *R, cli_args *a)
         if (n == 0)
             return cli_usage_error(a, "--fit: no parameter given");
         sp->fit = lc.mask;
-    } else if (R->kind == DRAWBAR_CALIB_WHEEL && !o->validate) {
-        sp->fit = 1u << DRAWBAR_CALIB_N | 1u << DRAWBAR_CALIB_K_PHI
-                | 1u << DRAWBAR_CALIB_C | 1u << DRAWBAR_CALIB_PHI
-                | 1u << DRAWBAR_CALIB_J_0;
     }
     lc.mask = 0u;
     if (o->channels) {
@@ -619,52 +645,98 @@ static int prepare(run *R, cli_args *a)
             if (channel_in_data(&R->d, ch))
                 sp->channels |= 1u << ch;
     }
-    for (int i = 0; i < o->nscales; i++) {
-        const char *v = o->scales[i], *eq = strchr(v, '=');
+    return -1;
+}
+
+/* NAME of "NAME=VALUE" into name (size 32): 0, or -1 without '='. */
+static int split_assignment(const char *v, char *name, const char **value)
+{
+    const char *eq = strchr(v, '=');
+    if (!eq || (size_t)(eq - v) >= 32)
+        return -1;
+    memcpy(name, v, (size_t)(eq - v));
+    name[eq - v] = '\0';
+    *value = eq + 1;
+    return 0;
+}
+
+/* --scale CHANNEL=VALUE. */
+static int parse_scales(run *R, cli_args *a)
+{
+    for (int i = 0; i < R->o.nscales; i++) {
+        const char *v = R->o.scales[i], *val;
         char name[32];
-        if (!eq || (size_t)(eq - v) >= sizeof name)
+        if (split_assignment(v, name, &val) != 0)
             return cli_usage_error(a, "--scale '%s': expected CHANNEL=VALUE", v);
-        memcpy(name, v, (size_t)(eq - v));
-        name[eq - v] = '\0';
         int ch = drawbar_channel_index(name);
         if (ch < 0)
             return cli_usage_error(a, "--scale: unknown channel '%s' (valid: eta_T, "
                                    "s_f, s_r, K_T, M_f, M_r, H, M, z)", name);
         char *end;
-        double x = strtod(eq + 1, &end);
-        if (end == eq + 1 || *end || !isfinite(x) || !(x > 0))
+        double x = strtod(val, &end);
+        if (end == val || *end || !isfinite(x) || !(x > 0))
             return cli_usage_error(a, "--scale %s: '%s' is not a positive number "
-                                   "(SI unit of the channel)", name, eq + 1);
-        sp->scale[ch] = x;
+                                   "(SI unit of the channel)", name, val);
+        R->spec.scale[ch] = x;
     }
-    for (int i = 0; i < o->nbounds; i++) {
-        const char *v = o->bounds[i], *eq = strchr(v, '=');
+    return -1;
+}
+
+/* --bounds PARAM=LO:HI. */
+static int parse_bounds(run *R, cli_args *a)
+{
+    char err[1024];
+    for (int i = 0; i < R->o.nbounds; i++) {
+        const char *v = R->o.bounds[i], *val;
         char name[32];
-        if (!eq || (size_t)(eq - v) >= sizeof name)
+        if (split_assignment(v, name, &val) != 0)
             return cli_usage_error(a, "--bounds '%s': expected PARAM=LO:HI", v);
-        memcpy(name, v, (size_t)(eq - v));
-        name[eq - v] = '\0';
         int k = drawbar_calib_param_index(name);
         if (k < 0)
             return cli_usage_error(a, "--bounds: unknown parameter '%s'", name);
-        const char *colon = strchr(eq + 1, ':');
+        const char *colon = strchr(val, ':');
         char lo_s[64];
-        if (!colon || (size_t)(colon - eq - 1) >= sizeof lo_s)
+        if (!colon || (size_t)(colon - val) >= sizeof lo_s)
             return cli_usage_error(a, "--bounds '%s': expected PARAM=LO:HI", v);
-        memcpy(lo_s, eq + 1, (size_t)(colon - eq - 1));
-        lo_s[colon - eq - 1] = '\0';
+        memcpy(lo_s, val, (size_t)(colon - val));
+        lo_s[colon - val] = '\0';
         double lo, hi;
         if (cli_parse_quantity(lo_s, param_dimension(k), &lo, err, sizeof err) != 0
             || cli_parse_quantity(colon + 1, param_dimension(k), &hi, err,
                                   sizeof err) != 0)
             return cli_usage_error(a, "--bounds %s: %s", name, err);
-        sp->lower[k] = lo;
-        sp->upper[k] = hi;
+        R->spec.lower[k] = lo;
+        R->spec.upper[k] = hi;
     }
-    return CLI_EXIT_OK;
+    return -1;
 }
 
-/* ---- report ------------------------------------------------------------ */
+/* Everything up to a checked spec; no output yet. */
+static int prepare(run *R, cli_args *a)
+{
+    int rc = prepare_kind(R, a);
+    if (rc < 0)
+        rc = prepare_plots(R, a);
+    if (rc < 0)
+        rc = read_data(R);
+    if (rc < 0 && R->kind == DRAWBAR_CALIB_TRACTOR && (rc = load_tractors(R, a)) == 0)
+        rc = -1;
+    if (rc < 0)
+        rc = load_start_soil(R, a);
+    if (rc < 0)
+        rc = apply_sets(R);
+    if (rc < 0 && (rc = build_obs(R)) == 0)
+        rc = -1;
+    if (rc < 0) {
+        base_spec(R);
+        rc = parse_fit_channels(R, a);
+    }
+    if (rc < 0)
+        rc = parse_scales(R, a);
+    if (rc < 0)
+        rc = parse_bounds(R, a);
+    return rc < 0 ? CLI_EXIT_OK : rc;
+}
 
 static void print_value(FILE *f, int k, double x)
 {

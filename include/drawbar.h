@@ -1901,6 +1901,29 @@ DRAWBAR_API int drawbar_wheel_model_usable(int model,
                                            const drawbar_soil *soil_front,
                                            const drawbar_soil *soil_rear);
 
+/* ------------------------------------------------------------------------ */
+/* Calibration defaults by kind of test data                                */
+/* ------------------------------------------------------------------------ */
+
+/* The soil a calibration starts from when none is given: for single-wheel
+ * data "lete-sand"; for tractor tests preset_soil (the test soil of the
+ * first tractor's preset; may be NULL or "") or else "tilled-loam".  A
+ * soil preset name, never NULL. */
+DRAWBAR_API const char *drawbar_calib_default_soil(int kind,
+                                                   const char *preset_soil);
+
+/* The parameters fitted when none are chosen (bit mask of enum
+ * drawbar_calib_param): for single-wheel data the soil's n, k_phi, c, phi
+ * and J_0; for tractor tests those of drawbar_calib_default. */
+DRAWBAR_API unsigned drawbar_calib_default_fit(int kind);
+
+/* The tractive efficiency of a drawbar test from its measured powers:
+ * drawbar power over engine power, F_DP v / (M_e omega_e), with F_DP in N,
+ * v in m/s, M_e in N m, omega_e in rad/s; -.  (In (0, 1] for consistent
+ * data; the caller checks.) */
+DRAWBAR_API double drawbar_calib_eta_measured(double F_DP, double v,
+                                              double M_e, double omega_e);
+
 #ifdef __cplusplus
 }
 #endif
