@@ -232,18 +232,6 @@ static double channel_factor(int ch)
     return f[ch];
 }
 
-static double point_channel(const drawbar_point *p, int ch)
-{
-    switch (ch) {
-    case DRAWBAR_CH_ETA_T: return p->eta_T;
-    case DRAWBAR_CH_S_F: return p->s_f;
-    case DRAWBAR_CH_S_R: return p->s_r;
-    case DRAWBAR_CH_K_T: return p->K_T;
-    case DRAWBAR_CH_M_F: return p->M_f;
-    default: return p->M_r;
-    }
-}
-
 /* Print "%.*g" of x to f, or nothing for NaN (CSV). */
 static void csv_num(FILE *f, double x)
 {
@@ -747,7 +735,7 @@ static void print_value(FILE *f, int k, double x)
         fprintf(f, "%12.5g", x);
 }
 
-static void report(const run *R, FILE *f)
+static void report_head(const run *R, FILE *f)
 {
     const drawbar_calib_spec *sp = &R->spec;
     const drawbar_calib_result *res = &R->res;
@@ -771,52 +759,66 @@ static void report(const run *R, FILE *f)
             first = 0;
         }
     fprintf(f, "\n");
-    if (!validate) {
-        fprintf(f, "  fit            %d starts, best start %d, lmder info %d, %d "
-                "model evaluations, %.2f s\n\n", res->starts, res->best_start,
-                res->lm_info, res->nfev, res->seconds);
-        fprintf(f, "  parameter        value   std. error  lower bound  upper "
-                "bound\n");
-        for (int k = 0; k < NP; k++) {
-            if (R->kind == DRAWBAR_CALIB_WHEEL && k == DRAWBAR_CALIB_ETA_TR)
-                continue;
-            fprintf(f, "  %-9s", drawbar_calib_param_name(k));
-            print_value(f, k, res->x[k]);
-            if (sp->fit >> k & 1u) {
-                print_value(f, k, res->std_error[k]);
-                print_value(f, k, sp->lower[k]);
-                print_value(f, k, sp->upper[k]);
-                const char *note = res->at_bound >> k & 1u ? "  at a bound" : "";
-                fprintf(f, "%s\n", note);
-            } else {
-                fprintf(f, "     (fixed)\n");
-            }
-        }
-        int p = 0, idx[NP];
-        for (int k = 0; k < NP; k++)
-            if (sp->fit >> k & 1u)
-                idx[p++] = k;
-        if (p > 1) {
-            fprintf(f, "\n  correlations ");
-            for (int j = 0; j < p; j++)
-                fprintf(f, "%8s", drawbar_calib_param_name(idx[j]));
-            fprintf(f, "\n");
-            for (int j = 0; j < p; j++) {
-                fprintf(f, "  %-12s ", drawbar_calib_param_name(idx[j]));
-                for (int l = 0; l < p; l++) {
-                    double c = res->corr[idx[j] * NP + idx[l]];
-                    if (isfinite(c))
-                        fprintf(f, "%8.3f", c);
-                    else
-                        fprintf(f, "%8s", "-");
-                }
-                fprintf(f, "\n");
-            }
+}
+
+static void report_params(const run *R, FILE *f)
+{
+    const drawbar_calib_spec *sp = &R->spec;
+    const drawbar_calib_result *res = &R->res;
+    fprintf(f, "  fit            %d starts, best start %d, lmder info %d, %d "
+            "model evaluations, %.2f s\n\n", res->starts, res->best_start,
+            res->lm_info, res->nfev, res->seconds);
+    fprintf(f, "  parameter        value   std. error  lower bound  upper "
+            "bound\n");
+    for (int k = 0; k < NP; k++) {
+        if (R->kind == DRAWBAR_CALIB_WHEEL && k == DRAWBAR_CALIB_ETA_TR)
+            continue;
+        fprintf(f, "  %-9s", drawbar_calib_param_name(k));
+        print_value(f, k, res->x[k]);
+        if (sp->fit >> k & 1u) {
+            print_value(f, k, res->std_error[k]);
+            print_value(f, k, sp->lower[k]);
+            print_value(f, k, sp->upper[k]);
+            const char *note = res->at_bound >> k & 1u ? "  at a bound" : "";
+            fprintf(f, "%s\n", note);
+        } else {
+            fprintf(f, "     (fixed)\n");
         }
     }
+}
+
+static void report_correlations(const run *R, FILE *f)
+{
+    const drawbar_calib_result *res = &R->res;
+    int p = 0, idx[NP];
+    for (int k = 0; k < NP; k++)
+        if (R->spec.fit >> k & 1u)
+            idx[p++] = k;
+    if (p <= 1)
+        return;
+    fprintf(f, "\n  correlations ");
+    for (int j = 0; j < p; j++)
+        fprintf(f, "%8s", drawbar_calib_param_name(idx[j]));
+    fprintf(f, "\n");
+    for (int j = 0; j < p; j++) {
+        fprintf(f, "  %-12s ", drawbar_calib_param_name(idx[j]));
+        for (int l = 0; l < p; l++) {
+            double c = res->corr[idx[j] * NP + idx[l]];
+            if (isfinite(c))
+                fprintf(f, "%8.3f", c);
+            else
+                fprintf(f, "%8s", "-");
+        }
+        fprintf(f, "\n");
+    }
+}
+
+static void report_channels(const run *R, FILE *f)
+{
+    const drawbar_calib_result *res = &R->res;
     fprintf(f, "\n  channel  test                points         R^2        RMSE\n");
     for (int ch = 0; ch < NCH; ch++) {
-        if (!(sp->channels >> ch & 1u))
+        if (!(R->spec.channels >> ch & 1u))
             continue;
         for (int t = -1; t < R->ntests; t++) {
             if (t >= 0 && R->ntests == 1)
@@ -836,6 +838,11 @@ static void report(const run *R, FILE *f)
                 fprintf(f, " %11s\n", "-");
         }
     }
+}
+
+static void report_points(const run *R, FILE *f)
+{
+    const drawbar_calib_result *res = &R->res;
     if (res->n_above_limit)
         fprintf(f, "\nwarning: %zu point%s above the model's traction limit: "
                 "compared at the limit (and penalised in the fit)\n",
@@ -847,9 +854,13 @@ static void report(const run *R, FILE *f)
     if (nfail)
         fprintf(f, "warning: the model could not be evaluated at %zu point%s\n",
                 nfail, nfail == 1 ? "" : "s");
-    if (validate)
-        return;
-    /* identifiability */
+}
+
+/* Identifiability: parameters the data cannot tell apart or determine. */
+static void report_identifiability(const run *R, FILE *f)
+{
+    const drawbar_calib_spec *sp = &R->spec;
+    const drawbar_calib_result *res = &R->res;
     for (int k = 0; k < NP; k++) {
         if (!(sp->fit >> k & 1u))
             continue;
@@ -876,6 +887,19 @@ static void report(const run *R, FILE *f)
     if (res->lm_info < 1 || res->lm_info > 4)
         fprintf(f, "warning: the fit stopped before converging (lmder info %d)\n",
                 res->lm_info);
+}
+
+static void report(const run *R, FILE *f)
+{
+    report_head(R, f);
+    if (!R->o.validate) {
+        report_params(R, f);
+        report_correlations(R, f);
+    }
+    report_channels(R, f);
+    report_points(R, f);
+    if (!R->o.validate)
+        report_identifiability(R, f);
 }
 
 /* ---- files ---------------------------------------------------------- */
@@ -952,65 +976,7 @@ static int write_validation_csv(const run *R, FILE *f)
     return ferror(f) ? -1 : 0;
 }
 
-/* The model curve of test t for channel ch into cx, cy (n points). */
-static size_t model_curve(const run *R, drawbar_solver *ws, int t, int ch,
-                          double *cx, double *cy, size_t cap)
-{
-    if (R->kind == DRAWBAR_CALIB_TRACTOR) {
-        drawbar_tractor tr = R->tractors[t];
-        if (R->spec.fit >> DRAWBAR_CALIB_ETA_TR & 1u)
-            tr.eta_tr = R->res.eta_tr;
-        enum { NPT = 81 };
-        drawbar_point pts[NPT];
-        size_t n = cap < NPT ? cap : NPT;
-        if (drawbar_curve(ws, &tr, &R->res.soil, &R->res.soil, (int)n, 0.0, pts,
-                          NULL) != DRAWBAR_OK)
-            return 0;
-        size_t m = 0;
-        for (size_t i = 0; i < n; i++) {
-            if (ch == DRAWBAR_CH_ETA_T && pts[i].F_DP <= 0)
-                continue;
-            cx[m] = pts[i].F_DP_over_W;
-            cy[m] = point_channel(&pts[i], ch);
-            m++;
-        }
-        return m;
-    }
-    /* wheel: one curve over the slips of the test per distinct load */
-    double loads[8];
-    int nl = 0;
-    double smin = 0.0, smax = 0.0;
-    for (size_t i = 0; i < R->d.n; i++) {
-        const drawbar_calib_obs *o = &R->obs[i];
-        if (o->test != t)
-            continue;
-        smin = fmin(smin, o->s);
-        smax = fmax(smax, o->s);
-        int seen = 0;
-        for (int k = 0; k < nl; k++)
-            seen |= fabs(loads[k] - o->V) <= 1e-9 * o->V;
-        if (!seen && nl < 8)
-            loads[nl++] = o->V;
-    }
-    size_t m = 0;
-    const int ns = 41;
-    for (int k = 0; k < nl && m + ns + 1 <= cap; k++) {
-        for (int j = 0; j < ns; j++) {
-            double s = smin + (smax - smin) * j / (ns - 1);
-            drawbar_wheel w;
-            cx[m] = s;
-            cy[m] = NAN;
-            if (drawbar_wheel_solve_load(ws, R->r, R->b, &R->res.soil, s, loads[k],
-                                         &w) == DRAWBAR_OK)
-                cy[m] = ch == DRAWBAR_CH_H ? w.H : ch == DRAWBAR_CH_M ? w.M : w.z;
-            m++;
-        }
-        cx[m] = cy[m] = NAN;
-        m++;
-    }
-    return m;
-}
-
+/* The output files of a run, committed together at the end. */
 typedef struct {
     cli_outfile *files;
     int n, cap;
@@ -1056,21 +1022,30 @@ static int make_dir(const char *dir)
     return 0;
 }
 
-static int write_outputs(const run *R)
+/* Open path as the next file of the set; NULL with err on failure. */
+static cli_outfile *open_in_set(outset *set, const char *path, int mode,
+                                char *err, size_t errlen)
+{
+    cli_outfile *o = outset_add(set);
+    if (!o) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    if (cli_outfile_open(o, path, mode, err, errlen) != 0)
+        return NULL;
+    return o;
+}
+
+/* soil.ini and fit.csv (calibrate only), validation.csv. */
+static int write_tables(const run *R, outset *set, char *err, size_t errlen)
 {
     const char *dir = R->o.out;
-    int rc = make_dir(dir);
-    if (rc)
-        return rc;
-    outset set = {0};
-    char path[CLI_OUTFILE_PATH_MAX], err[CLI_OUTFILE_PATH_MAX + 256];
+    char path[CLI_OUTFILE_PATH_MAX];
     cli_outfile *o;
-    /* soil.ini and fit.csv (calibrate only), validation.csv */
     if (!R->o.validate) {
         snprintf(path, sizeof path, "%s/soil.ini", dir);
-        if (!(o = outset_add(&set))
-            || cli_outfile_open(o, path, CLI_OUTFILE_STREAM, err, sizeof err) != 0)
-            goto fail;
+        if (!(o = open_in_set(set, path, CLI_OUTFILE_STREAM, err, errlen)))
+            return -1;
         drawbar_soil_preset pre;
         memset(&pre, 0, sizeof pre);
         char desc[1200];
@@ -1081,132 +1056,142 @@ static int write_outputs(const run *R)
         pre.eta_tr = R->kind == DRAWBAR_CALIB_TRACTOR ? R->res.eta_tr : 0.0;
         pre.soil = R->res.soil;
         if (cli_write_soil_ini(o->f, &R->res.soil, &pre) != 0) {
-            snprintf(err, sizeof err, "cannot write '%s'", path);
-            goto fail;
+            snprintf(err, errlen, "cannot write '%s'", path);
+            return -1;
         }
         snprintf(path, sizeof path, "%s/fit.csv", dir);
-        if (!(o = outset_add(&set))
-            || cli_outfile_open(o, path, CLI_OUTFILE_STREAM, err, sizeof err) != 0)
-            goto fail;
+        if (!(o = open_in_set(set, path, CLI_OUTFILE_STREAM, err, errlen)))
+            return -1;
         write_fit_csv(R, o->f);
     }
     snprintf(path, sizeof path, "%s/validation.csv", dir);
-    if (!(o = outset_add(&set))
-        || cli_outfile_open(o, path, CLI_OUTFILE_STREAM, err, sizeof err) != 0)
-        goto fail;
+    if (!(o = open_in_set(set, path, CLI_OUTFILE_STREAM, err, errlen)))
+        return -1;
     write_validation_csv(R, o->f);
+    return 0;
+}
 
-    if (!R->o.no_plots) {
-        char probe[32];
-        snprintf(probe, sizeof probe, "x.%s", R->o.plot_format);
-        const char *dev = cli_plot_device(probe);
-        drawbar_solver *ws = drawbar_solver_alloc(NULL);
-        size_t cap = 8 * 42 + 100;
-        double *buf = malloc((5 * R->d.n + 2 * cap) * sizeof *buf);
-        if (!ws || !buf) {
-            drawbar_solver_free(ws);
-            free(buf);
-            snprintf(err, sizeof err, "out of memory");
-            goto fail;
-        }
-        int fail_plot = 0;
-        for (int t = 0; t < R->ntests && !fail_plot; t++) {
-            cli_calib_panel panels[6];
-            int np = 0;
-            double *xb = buf, *mb = buf + R->d.n, *fb = buf + 2 * R->d.n;
-            size_t n = 0;
-            for (size_t i = 0; i < R->d.n; i++)
-                if (R->obs[i].test == t)
-                    xb[n++] = R->kind == DRAWBAR_CALIB_TRACTOR
-                                  ? R->obs[i].F_DP / R->tractors[t].W
-                                  : R->obs[i].s;
-            /* one panel per channel: measured/model arrays per channel
-             * would need more buffers; channels are drawn one figure set
-             * at a time below */
-            for (int ch = 0; ch < NCH && np < 6; ch++) {
-                if (!(R->spec.channels >> ch & 1u))
-                    continue;
-                np++;
+enum { CURVE_CAP = 8 * 42 + 100 };
+
+/* The panels of test t, one per fitted channel (at most 6): the data and
+ * model values in mm (room for 6 channels of n points and curves), the
+ * x of the data in xb.  Returns the count. */
+static int test_panels(const run *R, drawbar_solver *ws, int t, size_t n,
+                       const double *xb, double *mm, cli_calib_panel *panels)
+{
+    const size_t cap = CURVE_CAP;
+    int np = 0;
+    for (int ch = 0; ch < NCH && np < 6; ch++) {
+        if (!(R->spec.channels >> ch & 1u))
+            continue;
+        double *me = mm + (size_t)np * (2 * n + 2 * cap + 1);
+        double *mo = me + n, *cx = mo + n, *cy = cx + cap;
+        size_t q = 0;
+        for (size_t i = 0; i < R->d.n; i++)
+            if (R->obs[i].test == t) {
+                me[q] = R->obs[i].y[ch];
+                mo[q] = R->res.model[i * NCH + ch];
+                q++;
             }
-            double *mm = malloc((size_t)np * (2 * n + 2 * cap + 1) * sizeof *mm);
-            if (!mm) {
-                snprintf(err, sizeof err, "out of memory");
-                fail_plot = 1;
-                break;
-            }
-            np = 0;
-            for (int ch = 0; ch < NCH && np < 6; ch++) {
-                if (!(R->spec.channels >> ch & 1u))
-                    continue;
-                double *me = mm + (size_t)np * (2 * n + 2 * cap + 1);
-                double *mo = me + n, *cx = mo + n, *cy = cx + cap;
-                size_t q = 0;
-                for (size_t i = 0; i < R->d.n; i++)
-                    if (R->obs[i].test == t) {
-                        me[q] = R->obs[i].y[ch];
-                        mo[q] = R->res.model[i * NCH + ch];
-                        q++;
-                    }
-                size_t nc = model_curve(R, ws, t, ch, cx, cy, cap);
-                cli_calib_panel *p = &panels[np++];
-                p->label = channel_label(ch);
-                p->factor = channel_factor(ch);
-                p->x = xb;
-                p->measured = me;
-                p->model = mo;
-                p->n = n;
-                p->cx = cx;
-                p->cy = cy;
-                p->nc = nc;
-                p->R2 = R->ntests == 1 ? R->res.R2[ch]
-                                       : R->res.R2_test[t * NCH + ch];
-            }
-            (void)mb;
-            (void)fb;
-            static const char *const figname[3] = {"curve", "parity", "residuals"};
-            char raw[512], title[1024];
-            if (R->kind == DRAWBAR_CALIB_TRACTOR)
-                snprintf(raw, sizeof raw, "test %s: %s on %s%s", R->ids[t],
-                         R->tractor_names[t],
-                         R->o.validate ? R->soil_name : "the calibrated soil",
-                         "");
-            else
-                snprintf(raw, sizeof raw, "test %s: wheel r = %.0f mm, b = "
-                         "%.0f mm on %s", R->ids[t], R->r * 1e3, R->b * 1e3,
-                         R->o.validate ? R->soil_name : "the calibrated soil");
-            cli_plot_escape(title, sizeof title, raw); /* ids are the user's */
-            for (int fig = 0; fig < 3 && !fail_plot; fig++) {
-                snprintf(path, sizeof path, "%s/%s_%s.%s", dir, R->ids[t],
-                         figname[fig], R->o.plot_format);
-                if (!(o = outset_add(&set))
-                    || cli_outfile_open(o, path, CLI_OUTFILE_NAME, err,
-                                        sizeof err) != 0) {
-                    fail_plot = 1;
-                    break;
-                }
-                if (cli_plot_calibration(o->write_path, dev, fig, panels, np,
-                                         R->kind == DRAWBAR_CALIB_TRACTOR
-                                             ? "pull over weight  F#dDP#u/W  [-]"
-                                             : "slip  s  [-]",
-                                         title, err, sizeof err) != 0)
-                    fail_plot = 1;
-            }
-            free(mm);
-        }
-        drawbar_solver_free(ws);
-        free(buf);
-        if (fail_plot)
-            goto fail;
+        size_t nc = drawbar_calib_model_curve(ws, &R->spec, &R->res, t, ch,
+                                              cx, cy, cap);
+        cli_calib_panel *p = &panels[np++];
+        p->label = channel_label(ch);
+        p->factor = channel_factor(ch);
+        p->x = xb;
+        p->measured = me;
+        p->model = mo;
+        p->n = n;
+        p->cx = cx;
+        p->cy = cy;
+        p->nc = nc;
+        p->R2 = R->ntests == 1 ? R->res.R2[ch] : R->res.R2_test[t * NCH + ch];
     }
-    for (int i = 0; i < set.n; i++)
-        if (cli_outfile_commit(&set.files[i], err, sizeof err) != 0)
-            goto fail;
+    return np;
+}
+
+static void test_title(const run *R, int t, char *title, size_t len)
+{
+    char raw[512];
+    const char *soil = R->o.validate ? R->soil_name : "the calibrated soil";
+    if (R->kind == DRAWBAR_CALIB_TRACTOR)
+        snprintf(raw, sizeof raw, "test %s: %s on %s", R->ids[t],
+                 R->tractor_names[t], soil);
+    else
+        snprintf(raw, sizeof raw, "test %s: wheel r = %.0f mm, b = %.0f mm on "
+                 "%s", R->ids[t], R->r * 1e3, R->b * 1e3, soil);
+    cli_plot_escape(title, len, raw); /* ids are the user's */
+}
+
+/* The three figures of test t. */
+static int plot_test(const run *R, drawbar_solver *ws, int t, double *xb,
+                     outset *set, char *err, size_t errlen)
+{
+    static const char *const figname[3] = {"curve", "parity", "residuals"};
+    size_t n = 0;
+    for (size_t i = 0; i < R->d.n; i++)
+        if (R->obs[i].test == t)
+            xb[n++] = R->kind == DRAWBAR_CALIB_TRACTOR
+                          ? R->obs[i].F_DP / R->tractors[t].W
+                          : R->obs[i].s;
+    double *mm = malloc(6 * (2 * n + 2 * CURVE_CAP + 1) * sizeof *mm);
+    if (!mm) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    cli_calib_panel panels[6];
+    int np = test_panels(R, ws, t, n, xb, mm, panels);
+    char title[1024], probe[32], path[CLI_OUTFILE_PATH_MAX];
+    test_title(R, t, title, sizeof title);
+    snprintf(probe, sizeof probe, "x.%s", R->o.plot_format);
+    const char *dev = cli_plot_device(probe);
+    int fail = 0;
+    for (int fig = 0; fig < 3 && !fail; fig++) {
+        snprintf(path, sizeof path, "%s/%s_%s.%s", R->o.out, R->ids[t],
+                 figname[fig], R->o.plot_format);
+        cli_outfile *o = open_in_set(set, path, CLI_OUTFILE_NAME, err, errlen);
+        fail = !o || cli_plot_calibration(o->write_path, dev, fig, panels, np,
+                                          R->kind == DRAWBAR_CALIB_TRACTOR
+                                              ? "pull over weight  F#dDP#u/W  [-]"
+                                              : "slip  s  [-]",
+                                          title, err, errlen) != 0;
+    }
+    free(mm);
+    return fail ? -1 : 0;
+}
+
+static int plot_tests(const run *R, outset *set, char *err, size_t errlen)
+{
+    drawbar_solver *ws = drawbar_solver_alloc(NULL);
+    double *xb = malloc((R->d.n + 1) * sizeof *xb);
+    int fail = !ws || !xb;
+    if (fail)
+        snprintf(err, errlen, "out of memory");
+    for (int t = 0; t < R->ntests && !fail; t++)
+        fail = plot_test(R, ws, t, xb, set, err, errlen) != 0;
+    drawbar_solver_free(ws);
+    free(xb);
+    return fail ? -1 : 0;
+}
+
+static int write_outputs(const run *R)
+{
+    int rc = make_dir(R->o.out);
+    if (rc)
+        return rc;
+    outset set = {0};
+    char err[CLI_OUTFILE_PATH_MAX + 256];
+    int fail = write_tables(R, &set, err, sizeof err) != 0
+               || (!R->o.no_plots && plot_tests(R, &set, err, sizeof err) != 0);
+    for (int i = 0; i < set.n && !fail; i++)
+        fail = cli_outfile_commit(&set.files[i], err, sizeof err) != 0;
+    if (fail) {
+        cli_error_msg("%s", err);
+        outset_abort(&set);
+        return CLI_EXIT_WRITE;
+    }
     free(set.files);
     return CLI_EXIT_OK;
-fail:
-    cli_error_msg("%s", err);
-    outset_abort(&set);
-    return CLI_EXIT_WRITE;
 }
 
 static void run_free(run *R)

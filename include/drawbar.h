@@ -1924,6 +1924,23 @@ DRAWBAR_API unsigned drawbar_calib_default_fit(int kind);
 DRAWBAR_API double drawbar_calib_eta_measured(double F_DP, double v,
                                               double M_e, double omega_e);
 
+/*
+ * The calibrated model's curve of test `test` (0 .. spec->ntests-1) in
+ * channel ch, for drawing against the data: tractor tests the curve of
+ * tractors[test] (with the fitted eta_tr when it was fitted) on res->soil,
+ * up to 81 points (cx = F_DP/W, -; cy = the channel in its unit; eta_T
+ * only at positive pulls); single-wheel data one curve of 41 slips over
+ * the test's slip range (cx = s, -) per distinct wheel load of the test
+ * (at most 8), each followed by a NaN point (a break), cy = H, M or z (N,
+ * N m, m; NaN where the wheel has no solution).  At most cap points;
+ * returns how many (0 when the tractor's curve fails).
+ */
+DRAWBAR_API size_t drawbar_calib_model_curve(drawbar_solver *ws,
+                                             const drawbar_calib_spec *spec,
+                                             const drawbar_calib_result *res,
+                                             int test, int ch, double *cx,
+                                             double *cy, size_t cap);
+
 #ifdef __cplusplus
 }
 #endif
