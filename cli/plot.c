@@ -12,6 +12,7 @@
 #include "plot.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -283,36 +284,57 @@ static void place_label(const drawbar_point *pts, size_t n, double xlo,
     }
 }
 
-static void draw(const drawbar_point *pts, size_t n,
-                 const drawbar_curve_info *info, double W, const char *title,
-                 PLFLT *x, PLFLT *y, PLFLT *x2)
+/* The x range and the wind-up band of the curve figure. */
+typedef struct {
+    double xlo, xhi;
+    int band;      /* 1: shade the wind-up band b0..b1 (F_DP/W) */
+    double b0, b1;
+} curve_frame;
+
+static curve_frame frame_of(const drawbar_point *pts, size_t n,
+                            const drawbar_curve_info *info, double W)
 {
+    curve_frame fr = {0.0, 0.0, 0, 0.0, 0.0};
     double xmax = 0.0;
     for (size_t i = 0; i < n; i++)
         if (isfinite(pts[i].F_DP_over_W) && pts[i].F_DP_over_W > xmax)
             xmax = pts[i].F_DP_over_W;
     if (!(xmax > 0))
         xmax = 1.0;
-    double xlo = 0.0, xhi = xmax * 1.02;
-
+    fr.xhi = xmax * 1.02;
     /* Wind-up band in F_DP/W, clipped to the plotted (positive) pulls. */
-    int band = 0;
-    double b0 = 0, b1 = 0;
     if (info && info->has_windup && W > 0 && info->windup_F_hi > 0) {
-        b0 = fmax(info->windup_F_lo / W, 0.0);
-        b1 = fmin(info->windup_F_hi / W, xhi);
-        band = b1 > b0;
+        fr.b0 = fmax(info->windup_F_lo / W, 0.0);
+        fr.b1 = fmin(info->windup_F_hi / W, fr.xhi);
+        fr.band = fr.b1 > fr.b0;
     }
+    return fr;
+}
 
-    pladv(0);
-    plschr(0.0, 1.05);
+/* The finite points (F_DP/W, scale * the double at offset `field` of each
+ * point) into x, y, only where K_P is defined when need_kp; the count. */
+static int point_series(const drawbar_point *pts, size_t n, size_t field,
+                        double scale, int need_kp, PLFLT *x, PLFLT *y)
+{
+    int m = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (need_kp && !pts[i].K_P_defined)
+            continue;
+        double v;
+        memcpy(&v, (const char *)&pts[i] + field, sizeof v);
+        x[m] = pts[i].F_DP_over_W;
+        y[m] = scale * v;
+        if (isfinite(x[m]) && isfinite(y[m]))
+            m++;
+    }
+    return m;
+}
 
-    /* ---- top panel: efficiencies ---- */
-    plvpor(0.10, 0.88, 0.56, 0.83);
-    plwind(xlo, xhi, 0.0, 100.0);
-    if (band)
-        shade_band(b0, b1, 0.0, 100.0);
-    grid_and_box("bcnst", "bcnstv");
+#define FIELD(name) offsetof(drawbar_point, name)
+
+static void top_titles(const drawbar_curve_info *info, const curve_frame *fr,
+                       const char *title)
+{
     plcol0(C_FG);
     plmtex("l", 3.6, 0.5, 0.5, "efficiency  [%]");
     plschr(0.0, 1.25);
@@ -323,159 +345,153 @@ static void draw(const drawbar_point *pts, size_t n,
         int o = snprintf(sub, sizeof sub,
                          "traction limit %.1f kN (F#dDP#u/W = %.3f)",
                          info->traction_limit * 1e-3, info->limit.F_DP_over_W);
-        if (band && o > 0 && (size_t)o < sizeof sub)
+        if (fr->band && o > 0 && (size_t)o < sizeof sub)
             snprintf(sub + o, sizeof sub - (size_t)o,
-                     ";  wind-up (s#df#u > 0 > s#dr#u) below %.3f", b1);
+                     ";  wind-up (s#df#u > 0 > s#dr#u) below %.3f", fr->b1);
         plmtex("t", 3.4, 0.5, 0.5, sub);
     }
     plschr(0.0, 1.05);
+}
 
-    int m = 0;
-    for (size_t i = 0; i < n; i++) {
-        x[m] = pts[i].F_DP_over_W;
-        y[m] = 100.0 * pts[i].eta_T;
-        if (isfinite(x[m]) && isfinite(y[m]))
-            m++;
+/* The sweet spot: a dashed drop line, a marker and a label. */
+static void sweet_spot(const drawbar_point *pts, size_t n,
+                       const drawbar_curve_info *info, const curve_frame *fr)
+{
+    double xlo = fr->xlo, xhi = fr->xhi;
+    PLFLT sx = info->sweet.F_DP_over_W, sy = 100.0 * info->sweet.eta_T;
+    PLFLT lx[2] = {sx, sx}, ly[2] = {0.0, sy};
+    cli_plot_line(lx, ly, 2, C_SWEET, 1.5, 2);
+    plcol0(C_FG);
+    plssym(0.0, 1.6);
+    plpoin(1, &sx, &sy, 17);
+    plssym(0.0, 1.0);
+    char l2[80], l3[80];
+    snprintf(l2, sizeof l2, "F#dDP#u/W = %.3f", sx);
+    snprintf(l3, sizeof l3, "#gy#dT#u = %.1f %%", sy);
+    const char *lines[3] = {"sweet spot", l2, l3};
+    double bx, by;
+    int just_right;
+    place_label(pts, n, xlo, xhi, sx, sy, 3, 14, &bx, &by, &just_right);
+    /* A leader line when the label had to move away from the point. */
+    double w = 14 * LABEL_CHAR * (xhi - xlo);
+    double ex, ey = by - 1.5 * LABEL_LINE;
+    if (!just_right && bx > sx)
+        ex = bx - 0.004 * (xhi - xlo);
+    else if (just_right && bx < sx)
+        ex = bx + 0.004 * (xhi - xlo);
+    else
+        ex = just_right ? bx - w : bx + w; /* label on the far side */
+    if (fabs(ex - sx) > 0.05 * (xhi - xlo)) {
+        PLFLT qx[2] = {ex, sx}, qy[2] = {ey, sy};
+        cli_plot_line(qx, qy, 2, C_SWEET, 1.0, 1);
     }
+    plcol0(C_FG);
+    plschr(0.0, 0.95);
+    for (int k = 0; k < 3; k++)
+        plptex(bx, by - LABEL_LINE * (k + 0.5), 1.0, 0.0,
+               just_right ? 1.0 : 0.0, lines[k]);
+    plschr(0.0, 1.05);
+    plschr(0.0, 1.05);
+}
+
+/* The top panel: the efficiencies, the sweet spot, the legend. */
+static void top_panel(const drawbar_point *pts, size_t n,
+                      const drawbar_curve_info *info, const curve_frame *fr,
+                      const char *title, PLFLT *x, PLFLT *y)
+{
+    plvpor(0.10, 0.88, 0.56, 0.83);
+    plwind(fr->xlo, fr->xhi, 0.0, 100.0);
+    if (fr->band)
+        shade_band(fr->b0, fr->b1, 0.0, 100.0);
+    grid_and_box("bcnst", "bcnstv");
+    top_titles(info, fr, title);
+    int m = point_series(pts, n, FIELD(eta_T), 100.0, 0, x, y);
     cli_plot_line(x, y, m, C_T, 3.0, 1);
-    m = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (!pts[i].K_P_defined)
-            continue;
-        x[m] = pts[i].F_DP_over_W;
-        y[m] = 100.0 * pts[i].eta_S;
-        if (isfinite(x[m]) && isfinite(y[m]))
-            m++;
-    }
+    m = point_series(pts, n, FIELD(eta_S), 100.0, 1, x, y);
     cli_plot_line(x, y, m, C_S, 2.0, 1);
-    m = 0;
-    for (size_t i = 0; i < n; i++) {
-        x[m] = pts[i].F_DP_over_W;
-        y[m] = 100.0 * pts[i].eta_M;
-        if (isfinite(x[m]) && isfinite(y[m]))
-            m++;
-    }
+    m = point_series(pts, n, FIELD(eta_M), 100.0, 0, x, y);
     cli_plot_line(x, y, m, C_M, 2.0, 1);
-
-    /* The sweet spot: a dashed drop line, a marker and a label. */
-    if (info && isfinite(info->sweet.F_DP_over_W) && isfinite(info->sweet.eta_T)) {
-        PLFLT sx = info->sweet.F_DP_over_W, sy = 100.0 * info->sweet.eta_T;
-        PLFLT lx[2] = {sx, sx}, ly[2] = {0.0, sy};
-        cli_plot_line(lx, ly, 2, C_SWEET, 1.5, 2);
-        plcol0(C_FG);
-        plssym(0.0, 1.6);
-        plpoin(1, &sx, &sy, 17);
-        plssym(0.0, 1.0);
-        char l2[80], l3[80];
-        snprintf(l2, sizeof l2, "F#dDP#u/W = %.3f", sx);
-        snprintf(l3, sizeof l3, "#gy#dT#u = %.1f %%", sy);
-        const char *lines[3] = {"sweet spot", l2, l3};
-        double bx, by;
-        int just_right;
-        place_label(pts, n, xlo, xhi, sx, sy, 3, 14, &bx, &by, &just_right);
-        /* A leader line when the label had to move away from the point. */
-        double w = 14 * LABEL_CHAR * (xhi - xlo);
-        double ex, ey = by - 1.5 * LABEL_LINE;
-        if (!just_right && bx > sx)
-            ex = bx - 0.004 * (xhi - xlo);
-        else if (just_right && bx < sx)
-            ex = bx + 0.004 * (xhi - xlo);
-        else
-            ex = just_right ? bx - w : bx + w; /* label on the far side */
-        if (fabs(ex - sx) > 0.05 * (xhi - xlo)) {
-            PLFLT qx[2] = {ex, sx}, qy[2] = {ey, sy};
-            cli_plot_line(qx, qy, 2, C_SWEET, 1.0, 1);
-        }
-        plcol0(C_FG);
-        plschr(0.0, 0.95);
-        for (int k = 0; k < 3; k++)
-            plptex(bx, by - LABEL_LINE * (k + 0.5), 1.0, 0.0,
-                   just_right ? 1.0 : 0.0, lines[k]);
-        plschr(0.0, 1.05);
-        plschr(0.0, 1.05);
-    }
-
+    if (info && isfinite(info->sweet.F_DP_over_W) && isfinite(info->sweet.eta_T))
+        sweet_spot(pts, n, info, fr);
     /* Legend: one row above the panel. */
-    {
-        legend_item items[4] = {
-            {"#gy#dT#u total", C_T, 3.0, 1, 0},
-            {"#gy#dS#u slip", C_S, 2.0, 1, 0},
-            {"#gy#dM#u motion", C_M, 2.0, 1, 0},
-            {"wind-up band", C_BAND, 1.0, 1, 1},
-        };
-        const double at[4] = {0.02, 0.25, 0.47, 0.71};
-        legend_row(0.10, 0.88, 0.834, 0.878, items, at, band ? 4 : 3);
-    }
+    legend_item items[4] = {
+        {"#gy#dT#u total", C_T, 3.0, 1, 0},
+        {"#gy#dS#u slip", C_S, 2.0, 1, 0},
+        {"#gy#dM#u motion", C_M, 2.0, 1, 0},
+        {"wind-up band", C_BAND, 1.0, 1, 1},
+    };
+    const double at[4] = {0.02, 0.25, 0.47, 0.71};
+    legend_row(0.10, 0.88, 0.834, 0.878, items, at, fr->band ? 4 : 3);
+}
 
-    /* ---- bottom panel: slips (left axis) and K_T (right axis) ---- */
-    double smin = 0.0, smax = 0.0, kmin = 0.0, kmax = 1.0;
+/* Axis ranges of the bottom panel: slips in % (left), K_T (right). */
+static void bottom_ranges(const drawbar_point *pts, size_t n, double *smin,
+                          double *smax, double *kmin, double *kmax)
+{
+    *smin = 0.0, *smax = 0.0, *kmin = 0.0, *kmax = 1.0;
     for (size_t i = 0; i < n; i++) {
         double a = 100.0 * pts[i].s_f, b = 100.0 * pts[i].s_r;
-        if (isfinite(a)) { smin = fmin(smin, a); smax = fmax(smax, a); }
-        if (isfinite(b)) { smin = fmin(smin, b); smax = fmax(smax, b); }
+        if (isfinite(a)) { *smin = fmin(*smin, a); *smax = fmax(*smax, a); }
+        if (isfinite(b)) { *smin = fmin(*smin, b); *smax = fmax(*smax, b); }
         if (isfinite(pts[i].K_T)) {
-            kmin = fmin(kmin, pts[i].K_T);
-            kmax = fmax(kmax, pts[i].K_T);
+            *kmin = fmin(*kmin, pts[i].K_T);
+            *kmax = fmax(*kmax, pts[i].K_T);
         }
     }
-    smax = smax <= 100.0 ? fmin(nice_ceil(smax * 1.05), 100.0)
-                         : nice_ceil(smax * 1.05);
-    smin = smin < 0 ? -nice_ceil(-smin * 1.05) : 0.0;
-    kmax = kmax <= 1.0 ? 1.0 : nice_ceil(kmax * 1.05);
-    kmin = kmin < 0 ? -nice_ceil(-kmin * 1.05) : 0.0;
+    *smax = *smax <= 100.0 ? fmin(nice_ceil(*smax * 1.05), 100.0)
+                           : nice_ceil(*smax * 1.05);
+    *smin = *smin < 0 ? -nice_ceil(-*smin * 1.05) : 0.0;
+    *kmax = *kmax <= 1.0 ? 1.0 : nice_ceil(*kmax * 1.05);
+    *kmin = *kmin < 0 ? -nice_ceil(-*kmin * 1.05) : 0.0;
+}
 
+/* The bottom panel: slips (left axis) and K_T (right axis). */
+static void bottom_panel(const drawbar_point *pts, size_t n,
+                         const curve_frame *fr, PLFLT *x, PLFLT *y, PLFLT *x2)
+{
+    double xlo = fr->xlo, xhi = fr->xhi, smin, smax, kmin, kmax;
+    bottom_ranges(pts, n, &smin, &smax, &kmin, &kmax);
     plvpor(0.10, 0.88, 0.125, 0.46);
     plwind(xlo, xhi, smin, smax);
-    if (band)
-        shade_band(b0, b1, smin, smax);
+    if (fr->band)
+        shade_band(fr->b0, fr->b1, smin, smax);
     grid_and_box("bcnst", "bnstv");
     plcol0(C_FG);
     plmtex("b", 2.6, 0.5, 0.5, "pull over weight  F#dDP#u/W  [-]");
     plmtex("l", 3.6, 0.5, 0.5, "slip  [%]");
-
-    int ms = 0, mr = 0;
-    for (size_t i = 0; i < n; i++) {
-        x[ms] = pts[i].F_DP_over_W;
-        y[ms] = 100.0 * pts[i].s_f;
-        if (isfinite(x[ms]) && isfinite(y[ms]))
-            ms++;
-    }
+    int ms = point_series(pts, n, FIELD(s_f), 100.0, 0, x, y);
     cli_plot_line(x, y, ms, C_SF, 2.0, 1);
-    for (size_t i = 0; i < n; i++) {
-        x2[mr] = pts[i].F_DP_over_W;
-        y[mr] = 100.0 * pts[i].s_r;
-        if (isfinite(x2[mr]) && isfinite(y[mr]))
-            mr++;
-    }
+    int mr = point_series(pts, n, FIELD(s_r), 100.0, 0, x2, y);
     cli_plot_line(x2, y, mr, C_SR, 2.0, 1);
     if (smin < 0) {
         PLFLT zx[2] = {xlo, xhi}, zy[2] = {0.0, 0.0};
         cli_plot_line(zx, zy, 2, C_FG, 1.0, 1);
     }
-
     plwind(xlo, xhi, kmin, kmax);
     plcol0(C_FG);
     plwidth(1.5);
     plbox("", 0.0, 0, "cmstv", 0.0, 0);
     plmtex("r", 4.4, 0.5, 0.5, "torque distribution  K#dT#u  [-]");
-    int mk = 0;
-    for (size_t i = 0; i < n; i++) {
-        x[mk] = pts[i].F_DP_over_W;
-        y[mk] = pts[i].K_T;
-        if (isfinite(x[mk]) && isfinite(y[mk]))
-            mk++;
-    }
+    int mk = point_series(pts, n, FIELD(K_T), 1.0, 0, x, y);
     cli_plot_line(x, y, mk, C_KT, 2.0, 2);
+    legend_item items[3] = {
+        {"s#df#u front slip", C_SF, 2.0, 1, 0},
+        {"s#dr#u rear slip", C_SR, 2.0, 1, 0},
+        {"K#dT#u (right axis)", C_KT, 2.0, 2, 0},
+    };
+    const double at[3] = {0.06, 0.36, 0.64};
+    legend_row(0.10, 0.88, 0.008, 0.048, items, at, 3);
+}
 
-    {
-        legend_item items[3] = {
-            {"s#df#u front slip", C_SF, 2.0, 1, 0},
-            {"s#dr#u rear slip", C_SR, 2.0, 1, 0},
-            {"K#dT#u (right axis)", C_KT, 2.0, 2, 0},
-        };
-        const double at[3] = {0.06, 0.36, 0.64};
-        legend_row(0.10, 0.88, 0.008, 0.048, items, at, 3);
-    }
+static void draw(const drawbar_point *pts, size_t n,
+                 const drawbar_curve_info *info, double W, const char *title,
+                 PLFLT *x, PLFLT *y, PLFLT *x2)
+{
+    curve_frame fr = frame_of(pts, n, info, W);
+    pladv(0);
+    plschr(0.0, 1.05);
+    top_panel(pts, n, info, &fr, title, x, y);
+    bottom_panel(pts, n, &fr, x, y, x2);
 }
 
 int cli_plot_begin(const char *path, cli_outfile *o, double w, double h,
