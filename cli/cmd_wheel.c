@@ -109,147 +109,179 @@ static int parse_slips(cli_args *a, const char *text, double **slips,
     return 0;
 }
 
-int cmd_wheel(int argc, char **argv)
-{
+typedef struct {
     cli_args a;
-    const char *radius_arg = NULL, *width_arg = NULL, *load_arg = NULL;
-    const char *slip_arg = NULL, *soil_arg = "lete-sand", *format_arg = "text";
+    const char *radius_arg, *width_arg, *load_arg, *slip_arg, *soil_arg;
+    const char *format_arg;
     const char *sets[CLI_MAX_SETS];
-    int nsets = 0;
-    cli_args_init(&a, argc, argv, "drawbar wheel");
+    int nsets, format;
+    double r, b, V;
+    drawbar_soil soil;
+    double *slips;
+    size_t n;
+    drawbar_wheel *w;
+    int solved; /* the sweep ran (then stdout is checked at the end) */
+} wheel_run;
 
-    while (cli_args_next(&a)) {
-        const char **slot = NULL;
-        if (cli_args_is(&a, "--help") || cli_args_is(&a, "-h")) {
-            if (cli_args_flag(&a))
-                return CLI_EXIT_USAGE;
-            fputs(wheel_usage, stdout);
-            return cli_finish_stdout(CLI_EXIT_OK);
-        } else if (cli_args_is(&a, "--radius"))
-            slot = &radius_arg;
-        else if (cli_args_is(&a, "--width"))
-            slot = &width_arg;
-        else if (cli_args_is(&a, "--load"))
-            slot = &load_arg;
-        else if (cli_args_is(&a, "--slip"))
-            slot = &slip_arg;
-        else if (cli_args_is(&a, "--soil"))
-            slot = &soil_arg;
-        else if (cli_args_is(&a, "--format"))
-            slot = &format_arg;
-        else if (cli_args_is(&a, "--set")) {
-            if (nsets >= CLI_MAX_SETS)
-                return cli_usage_error(&a, "too many --set options");
-            slot = &sets[nsets++];
-        } else
-            return cli_args_unknown(&a);
-        if (!(*slot = cli_args_value(&a)))
-            return CLI_EXIT_USAGE;
-    }
-
-    int format;
-    if (cli_parse_format(format_arg, 7u, &format) != 0)
-        return cli_usage_error(&a, "--format: '%s' is not one of text, csv, json",
-                               format_arg);
-    const char *missing = !radius_arg ? "--radius" : !width_arg ? "--width"
-                        : !load_arg   ? "--load"   : !slip_arg  ? "--slip"
+static int parse_wheel_args(wheel_run *R)
+{
+    const cli_opt opts[] = {
+        CLI_VALUE("--radius", &R->radius_arg),
+        CLI_VALUE("--width", &R->width_arg),
+        CLI_VALUE("--load", &R->load_arg),
+        CLI_VALUE("--slip", &R->slip_arg),
+        CLI_VALUE("--soil", &R->soil_arg),
+        CLI_VALUE("--format", &R->format_arg),
+        CLI_LIST("--set", R->sets, &R->nsets, CLI_MAX_SETS,
+                 "too many --set options"),
+        CLI_END,
+    };
+    int pr = cli_setup_parse(&R->a, NULL, wheel_usage, opts);
+    if (pr >= 0)
+        return pr;
+    if (cli_parse_format(R->format_arg, 7u, &R->format) != 0)
+        return cli_usage_error(&R->a, "--format: '%s' is not one of text, csv, "
+                               "json", R->format_arg);
+    const char *missing = !R->radius_arg ? "--radius" : !R->width_arg ? "--width"
+                        : !R->load_arg   ? "--load"   : !R->slip_arg  ? "--slip"
                         : NULL;
     if (missing)
-        return cli_usage_error(&a, "%s is required (see 'drawbar wheel --help')",
-                               missing);
-    char err[256];
-    double r, b, V;
-    if (cli_parse_quantity(radius_arg, "length", &r, err, sizeof err) != 0)
-        return cli_usage_error(&a, "--radius: %s", err);
-    if (cli_parse_quantity(width_arg, "length", &b, err, sizeof err) != 0)
-        return cli_usage_error(&a, "--width: %s", err);
-    if (cli_parse_quantity(load_arg, "force", &V, err, sizeof err) != 0)
-        return cli_usage_error(&a, "--load: %s", err);
-    if (!(r > 0))
-        return cli_usage_error(&a, "--radius: must be positive");
-    if (!(b > 0))
-        return cli_usage_error(&a, "--width: must be positive");
-    if (!(V > 0))
-        return cli_usage_error(&a, "--load: must be positive");
+        return cli_usage_error(&R->a, "%s is required (see 'drawbar wheel "
+                               "--help')", missing);
+    return -1;
+}
 
-    drawbar_soil soil, scratch_soil;
+/* --radius, --width, --load. */
+static int parse_rig(wheel_run *R)
+{
+    cli_args *a = &R->a;
+    char err[256];
+    if (cli_parse_quantity(R->radius_arg, "length", &R->r, err, sizeof err) != 0)
+        return cli_usage_error(a, "--radius: %s", err);
+    if (cli_parse_quantity(R->width_arg, "length", &R->b, err, sizeof err) != 0)
+        return cli_usage_error(a, "--width: %s", err);
+    if (cli_parse_quantity(R->load_arg, "force", &R->V, err, sizeof err) != 0)
+        return cli_usage_error(a, "--load: %s", err);
+    if (!(R->r > 0))
+        return cli_usage_error(a, "--radius: must be positive");
+    if (!(R->b > 0))
+        return cli_usage_error(a, "--width: must be positive");
+    if (!(R->V > 0))
+        return cli_usage_error(a, "--load: must be positive");
+    return -1;
+}
+
+/* The soil and its --set overrides (soil parameters only). */
+static int load_rig_soil(wheel_run *R)
+{
+    drawbar_soil scratch_soil;
     drawbar_tractor scratch_tractor;
     cli_error cerr;
     memset(&cerr, 0, sizeof cerr);
     memset(&scratch_tractor, 0, sizeof scratch_tractor);
-    if (cli_load_soil(soil_arg, &soil, &cerr) != 0) {
+    if (cli_load_soil(R->soil_arg, &R->soil, &cerr) != 0) {
         cli_error_msg("%s", cerr.msg);
         return CLI_EXIT_USAGE;
     }
     (void)drawbar_tractor_preset_get("standard", &scratch_tractor);
-    for (int i = 0; i < nsets; i++) {
-        if (!is_soil_key(sets[i]))
-            return cli_usage_error(&a, "--set: '%s': only soil parameters can "
-                                   "be set here (see 'drawbar show soil "
-                                   "lete-sand')", sets[i]);
-        scratch_soil = soil;
-        if (cli_apply_set(sets[i], &scratch_tractor, &soil, &scratch_soil,
+    for (int i = 0; i < R->nsets; i++) {
+        if (!is_soil_key(R->sets[i]))
+            return cli_usage_error(&R->a, "--set: '%s': only soil parameters "
+                                   "can be set here (see 'drawbar show soil "
+                                   "lete-sand')", R->sets[i]);
+        scratch_soil = R->soil;
+        if (cli_apply_set(R->sets[i], &scratch_tractor, &R->soil, &scratch_soil,
                           &cerr) != 0) {
             cli_error_msg("%s", cerr.msg);
             return CLI_EXIT_USAGE;
         }
     }
     char msg[512];
-    if (drawbar_soil_check(&soil, msg, sizeof msg) != DRAWBAR_OK) {
-        cli_error_msg("soil %s: %s", soil_arg, msg);
+    if (drawbar_soil_check(&R->soil, msg, sizeof msg) != DRAWBAR_OK) {
+        cli_error_msg("soil %s: %s", R->soil_arg, msg);
         return CLI_EXIT_USAGE;
     }
+    return -1;
+}
 
-    double *slips = NULL;
-    size_t n = 0;
-    if (parse_slips(&a, slip_arg, &slips, &n) != 0)
+static int slips_option(wheel_run *R)
+{
+    if (parse_slips(&R->a, R->slip_arg, &R->slips, &R->n) != 0)
         return CLI_EXIT_USAGE;
-    for (size_t i = 0; i < n; i++) {
-        if (!(slips[i] > -1.0 && slips[i] <= 1.0)) {
-            free(slips);
-            return cli_usage_error(&a, "--slip: %g is outside -1 < s <= 1",
-                                   slips[i]);
-        }
-    }
+    for (size_t i = 0; i < R->n; i++)
+        if (!(R->slips[i] > -1.0 && R->slips[i] <= 1.0))
+            return cli_usage_error(&R->a, "--slip: %g is outside -1 < s <= 1",
+                                   R->slips[i]);
+    return -1;
+}
 
-    drawbar_wheel *w = calloc(n, sizeof *w);
+static int solve_wheel(wheel_run *R)
+{
+    R->w = calloc(R->n, sizeof *R->w);
     drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    if (!w || !solver) {
-        free(w);
-        free(slips);
+    if (!R->w || !solver) {
         drawbar_solver_free(solver);
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    int status = CLI_EXIT_OK;
-    for (size_t i = 0; i < n; i++) {
-        int rc = drawbar_wheel_solve_load(solver, r, b, &soil, slips[i], V, &w[i]);
-        if (rc == DRAWBAR_ERANGE) {
-            cli_error_msg("no equilibrium: no entry angle below 90 deg carries "
-                          "%g N at slip %g on this soil", V, slips[i]);
-            status = CLI_EXIT_NOEQUIL;
-            break;
-        }
-        if (rc != DRAWBAR_OK) {
-            char what[64];
-            snprintf(what, sizeof what, "wheel at slip %g", slips[i]);
-            status = cli_status_exit(rc, what);
-            break;
-        }
-    }
+    size_t failed = 0;
+    R->solved = 1;
+    int rc = drawbar_wheel_sweep(solver, R->r, R->b, &R->soil, R->slips, R->n,
+                                 R->V, R->w, &failed);
     drawbar_solver_free(solver);
-    if (status == CLI_EXIT_OK) {
-        if (format == CLI_FORMAT_CSV) {
-            cli_wheel_csv_header(stdout);
-            for (size_t i = 0; i < n; i++)
-                cli_wheel_csv_row(stdout, &w[i]);
-        } else if (format == CLI_FORMAT_JSON) {
-            cli_wheel_json(stdout, w, n);
-        } else {
-            cli_wheel_text(stdout, w, n, r, b, V, soil_arg);
-        }
+    if (rc == DRAWBAR_ERANGE) {
+        cli_error_msg("no equilibrium: no entry angle below 90 deg carries "
+                      "%g N at slip %g on this soil", R->V, R->slips[failed]);
+        return CLI_EXIT_NOEQUIL;
     }
-    free(w);
-    free(slips);
-    return cli_finish_stdout(status);
+    if (rc != DRAWBAR_OK) {
+        char what[64];
+        snprintf(what, sizeof what, "wheel at slip %g", R->slips[failed]);
+        return cli_status_exit(rc, what);
+    }
+    return -1;
+}
+
+static void write_wheel(const wheel_run *R)
+{
+    if (R->format == CLI_FORMAT_CSV) {
+        cli_wheel_csv_header(stdout);
+        for (size_t i = 0; i < R->n; i++)
+            cli_wheel_csv_row(stdout, &R->w[i]);
+    } else if (R->format == CLI_FORMAT_JSON) {
+        cli_wheel_json(stdout, R->w, R->n);
+    } else {
+        cli_wheel_text(stdout, R->w, R->n, R->r, R->b, R->V, R->soil_arg);
+    }
+}
+
+int cmd_wheel(int argc, char **argv)
+{
+    wheel_run *R = calloc(1, sizeof *R);
+    if (!R) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    R->soil_arg = "lete-sand";
+    R->format_arg = "text";
+    cli_args_init(&R->a, argc, argv, "drawbar wheel");
+    int status = parse_wheel_args(R);
+    if (status < 0)
+        status = parse_rig(R);
+    if (status < 0)
+        status = load_rig_soil(R);
+    if (status < 0)
+        status = slips_option(R);
+    if (status < 0)
+        status = solve_wheel(R);
+    if (status < 0) {
+        write_wheel(R);
+        status = CLI_EXIT_OK;
+    }
+    if (R->solved)
+        status = cli_finish_stdout(status);
+    free(R->w);
+    free(R->slips);
+    free(R);
+    return status;
 }

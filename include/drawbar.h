@@ -1941,6 +1941,17 @@ DRAWBAR_API size_t drawbar_calib_model_curve(drawbar_solver *ws,
                                              int test, int ch, double *cx,
                                              double *cy, size_t cap);
 
+/* The single-wheel rig over slips[0..n-1] (-1 < s <= 1): the wheel of
+ * radius r and width b (m) carrying V (N) on *soil at each slip
+ * (drawbar_wheel_solve_load) into out[i], in order.  Returns DRAWBAR_OK,
+ * or the status of the first slip without a solution (DRAWBAR_ERANGE: no
+ * entry angle carries V) with *failed = its index; DRAWBAR_EINVAL for
+ * NULL arguments. */
+DRAWBAR_API int drawbar_wheel_sweep(drawbar_solver *solver, double r, double b,
+                                    const drawbar_soil *soil,
+                                    const double *slips, size_t n, double V,
+                                    drawbar_wheel *out, size_t *failed);
+
 #ifdef __cplusplus
 }
 #endif

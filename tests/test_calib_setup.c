@@ -4,7 +4,7 @@
  * preset, the wheel fit is the soil's five parameters, the measured
  * efficiency is drawbar power over engine power (the library's own eta_T
  * at a field point), and the model curves of the figures have the shape
- * the figures rely on.
+ * the figures rely on; and the single-wheel sweep (src/wheel_sweep.c).
  */
 #include <math.h>
 #include <setjmp.h>
@@ -148,6 +148,35 @@ static void test_model_curve_wheel(void **state)
     drawbar_solver_free(ws);
 }
 
+/* The rig's sweep: every slip carries the load, more slip more pull; a
+ * load no entry angle carries stops it at the first slip. */
+static void test_wheel_sweep(void **state)
+{
+    (void)state;
+    drawbar_soil s;
+    assert_int_equal(drawbar_soil_preset_get("lete-sand", &s), DRAWBAR_OK);
+    drawbar_solver *ws = drawbar_solver_alloc(NULL);
+    assert_non_null(ws);
+    double slips[5] = {0.05, 0.1, 0.2, 0.3, 0.5};
+    drawbar_wheel w[5];
+    size_t failed = 99;
+    assert_int_equal(drawbar_wheel_sweep(ws, 0.5, 0.3, &s, slips, 5, 5000.0, w, &failed),
+                     DRAWBAR_OK);
+    assert_int_equal(failed, 99); /* untouched on success */
+    for (int i = 0; i < 5; i++) {
+        assert_true(w[i].s == slips[i]);
+        assert_close(w[i].V, 5000.0, 1e-6 * 5000.0);
+        if (i)
+            assert_true(w[i].H > w[i - 1].H);
+    }
+    assert_int_equal(drawbar_wheel_sweep(ws, 0.5, 0.3, &s, slips, 5, 5e7, w, &failed),
+                     DRAWBAR_ERANGE);
+    assert_int_equal(failed, 0);
+    assert_int_equal(drawbar_wheel_sweep(ws, 0.5, 0.3, &s, NULL, 5, 5000.0, w, &failed),
+                     DRAWBAR_EINVAL);
+    drawbar_solver_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -155,6 +184,7 @@ int main(void)
         cmocka_unit_test(test_eta_measured),
         cmocka_unit_test(test_model_curve_tractor),
         cmocka_unit_test(test_model_curve_wheel),
+        cmocka_unit_test(test_wheel_sweep),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
