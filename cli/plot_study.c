@@ -134,27 +134,152 @@ int cli_plot_cosines(const char *path, const char *const *names, int np,
 
 /* ---- regression surfaces ------------------------------------------------ */
 
-int cli_plot_surface(const char *path, const char *eff_label, const double *a,
-                     const double *a_T, const char *const *names, double a_lo,
-                     double a_hi, double b_lo, double b_hi, const double *c,
-                     int nc, const char *title, char *err, size_t errlen)
+enum { SURF_NG = 40, SURF_NL = 120, SURF_NCOL = 24 };
+
+/* One surface figure: the fit a (a_T: the eta_T fit, for the optimum
+ * line) over A in [a_lo, a_hi], B in [b_lo, b_hi], its colour range. */
+typedef struct {
+    const double *a, *a_T;
+    double a_lo, a_hi, b_lo, b_hi;
+    double zmin, zmax;
+} surface;
+
+/* The common colour range over all panels. */
+static void surface_range(surface *S, const double *c, int nc)
 {
-    enum { NG = 40, NL = 120, NCOL = 24 };
-    int ncol = nc <= 4 ? nc : 4;
-    int nrow = (nc + ncol - 1) / ncol;
-    /* common colour range over all panels */
+    enum { NG = SURF_NG };
     double zmin = INFINITY, zmax = -INFINITY;
     for (int p = 0; p < nc; p++)
         for (int i = 0; i < NG; i++)
             for (int j = 0; j < NG; j++) {
-                double B = b_lo + (b_hi - b_lo) * (i + 0.5) / NG;
-                double A = a_lo + (a_hi - a_lo) * (j + 0.5) / NG;
-                double v = drawbar_regression_eval(a, A, B, c[p]);
+                double B = S->b_lo + (S->b_hi - S->b_lo) * (i + 0.5) / NG;
+                double A = S->a_lo + (S->a_hi - S->a_lo) * (j + 0.5) / NG;
+                double v = drawbar_regression_eval(S->a, A, B, c[p]);
                 zmin = fmin(zmin, v);
                 zmax = fmax(zmax, v);
             }
     if (!(zmax > zmin))
         zmax = zmin + 1e-6;
+    S->zmin = zmin;
+    S->zmax = zmax;
+}
+
+/* The colour of the surface at (A, B, C), 0 .. NCOL-1. */
+static int surface_colour(const surface *S, double A, double B, double C)
+{
+    double v = drawbar_regression_eval(S->a, A, B, C);
+    int ci = (int)((v - S->zmin) / (S->zmax - S->zmin) * SURF_NCOL);
+    if (ci >= SURF_NCOL)
+        ci = SURF_NCOL - 1;
+    if (ci < 0)
+        ci = 0;
+    return ci;
+}
+
+/* NG x NG cells quantised to NCOL colours; runs of equal colour along B
+ * are merged into one rectangle (a vector file of a few hundred
+ * rectangles instead of thousands of cells). */
+static void surface_cells(const surface *S, double C)
+{
+    enum { NG = SURF_NG, NCOL = SURF_NCOL };
+    double a_lo = S->a_lo, a_hi = S->a_hi, b_lo = S->b_lo, b_hi = S->b_hi;
+    for (int j = 0; j < NG; j++) {
+        double A0 = a_lo + (a_hi - a_lo) * j / NG;
+        double A1 = a_lo + (a_hi - a_lo) * (j + 1) / NG;
+        double Am = 0.5 * (A0 + A1);
+        int run_c = -1, run_i = 0;
+        for (int i = 0; i <= NG; i++) {
+            int ci = i < NG ? surface_colour(S, Am, b_lo + (b_hi - b_lo)
+                                                     * (i + 0.5) / NG, C)
+                            : -2;
+            if (ci == run_c)
+                continue;
+            if (run_c >= 0) {
+                double B0 = b_lo + (b_hi - b_lo) * run_i / NG;
+                double B1 = b_lo + (b_hi - b_lo) * i / NG;
+                PLFLT rx[4] = {B0, B1, B1, B0}, ry[4] = {A0, A0, A1, A1};
+                plcol1((run_c + 0.5) / NCOL);
+                plfill(4, rx, ry);
+            }
+            run_c = ci;
+            run_i = i;
+        }
+    }
+}
+
+/* The optimum line A_opt(B) of (3.2), from the eta_T fit. */
+static void optimum_line(const surface *S, double C)
+{
+    enum { NL = SURF_NL };
+    PLFLT lx[NL], ly[NL];
+    int m = 0;
+    for (int i = 0; i < NL; i++) {
+        double B = S->b_lo + (S->b_hi - S->b_lo) * i / (NL - 1);
+        double A = drawbar_regression_opt(S->a_T, B, C);
+        if (isfinite(A) && A >= S->a_lo && A <= S->a_hi) {
+            lx[m] = B;
+            ly[m] = A;
+            m++;
+        }
+    }
+    if (m >= 2) {
+        plcol0(C_LINE);
+        plwidth(2.5);
+        pllsty(2);
+        plline(m, lx, ly);
+        pllsty(1);
+    }
+}
+
+static void colour_bar(const surface *S, const char *eff_label, double x0,
+                       double y0, double y1)
+{
+    enum { NCOL = SURF_NCOL };
+    double zmin = S->zmin, zmax = S->zmax;
+    plvpor(x0 + 0.04, x0 + 0.065, y0 + 0.06, y1 - 0.03);
+    plwind(0.0, 1.0, 100.0 * zmin, 100.0 * zmax);
+    for (int j = 0; j < NCOL; j++) {
+        double z0 = 100.0 * (zmin + (zmax - zmin) * j / NCOL);
+        double z1 = 100.0 * (zmin + (zmax - zmin) * (j + 1) / NCOL);
+        PLFLT rx[4] = {0.0, 1.0, 1.0, 0.0}, ry[4] = {z0, z0, z1, z1};
+        plcol1((j + 0.5) / NCOL);
+        plfill(4, rx, ry);
+    }
+    plcol0(C_FG);
+    plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
+    char zl[96];
+    snprintf(zl, sizeof zl, "%s  [%%]", eff_label);
+    plmtex("r", 4.2, 0.5, 0.5, zl);
+}
+
+static void surface_titles(const char *eff_label, const char *first,
+                           const char *title)
+{
+    plschr(0.0, 1.1);
+    char head[800];
+    snprintf(head, sizeof head, "regression surface (3.1) of %s: %s", eff_label,
+             title);
+    plmtex("t", 2.6, 0.5, 0.5, head);
+    plschr(0.0, 0.8);
+    char sub[200];
+    const char *us = strchr(first, '_');
+    if (us && us[1])
+        snprintf(sub, sizeof sub, "dashed: %.*s#d%s,opt#u of #gy#dT#u (3.2)",
+                 (int)(us - first), first, us + 1);
+    else
+        snprintf(sub, sizeof sub, "dashed: %s#dopt#u of #gy#dT#u (3.2)", first);
+    plmtex("t", 1.2, 0.5, 0.5, sub);
+}
+
+int cli_plot_surface(const char *path, const char *eff_label, const double *a,
+                     const double *a_T, const char *const *names, double a_lo,
+                     double a_hi, double b_lo, double b_hi, const double *c,
+                     int nc, const char *title, char *err, size_t errlen)
+{
+    int ncol = nc <= 4 ? nc : 4;
+    int nrow = (nc + ncol - 1) / ncol;
+    surface S = {a, a_T, a_lo, a_hi, b_lo, b_hi, 0.0, 0.0};
+    surface_range(&S, c, nc);
     cli_outfile o;
     if (begin(path, &o, 300 * ncol + 160, 300 * nrow + 110, err, errlen) != 0)
         return -1;
@@ -176,57 +301,8 @@ int cli_plot_surface(const char *path, const char *eff_label, const double *a,
         double x0 = left + q * pw, y1 = top - r * ph;
         plvpor(x0 + 0.045, x0 + pw - 0.012, y1 - ph + 0.085, y1 - 0.05);
         plwind(b_lo, b_hi, a_lo, a_hi);
-        /* NG x NG cells quantised to NCOL colours; runs of equal colour
-         * along B are merged into one rectangle (a vector file of a few
-         * hundred rectangles instead of thousands of cells). */
-        for (int j = 0; j < NG; j++) {
-            double A0 = a_lo + (a_hi - a_lo) * j / NG;
-            double A1 = a_lo + (a_hi - a_lo) * (j + 1) / NG;
-            double Am = 0.5 * (A0 + A1);
-            int run_c = -1, run_i = 0;
-            for (int i = 0; i <= NG; i++) {
-                int ci = -2;
-                if (i < NG) {
-                    double B = b_lo + (b_hi - b_lo) * (i + 0.5) / NG;
-                    double v = drawbar_regression_eval(a, Am, B, c[p]);
-                    ci = (int)((v - zmin) / (zmax - zmin) * NCOL);
-                    if (ci >= NCOL)
-                        ci = NCOL - 1;
-                    if (ci < 0)
-                        ci = 0;
-                }
-                if (ci != run_c) {
-                    if (run_c >= 0) {
-                        double B0 = b_lo + (b_hi - b_lo) * run_i / NG;
-                        double B1 = b_lo + (b_hi - b_lo) * i / NG;
-                        PLFLT rx[4] = {B0, B1, B1, B0}, ry[4] = {A0, A0, A1, A1};
-                        plcol1((run_c + 0.5) / NCOL);
-                        plfill(4, rx, ry);
-                    }
-                    run_c = ci;
-                    run_i = i;
-                }
-            }
-        }
-        /* the optimum line A_opt(B) of (3.2), from the eta_T fit */
-        PLFLT lx[NL], ly[NL];
-        int m = 0;
-        for (int i = 0; i < NL; i++) {
-            double B = b_lo + (b_hi - b_lo) * i / (NL - 1);
-            double A = drawbar_regression_opt(a_T, B, c[p]);
-            if (isfinite(A) && A >= a_lo && A <= a_hi) {
-                lx[m] = B;
-                ly[m] = A;
-                m++;
-            }
-        }
-        if (m >= 2) {
-            plcol0(C_LINE);
-            plwidth(2.5);
-            pllsty(2);
-            plline(m, lx, ly);
-            pllsty(1);
-        }
+        surface_cells(&S, c[p]);
+        optimum_line(&S, c[p]);
         plcol0(C_FG);
         plwidth(1.0);
         plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -238,39 +314,9 @@ int cli_plot_surface(const char *path, const char *eff_label, const double *a,
         if (r == nrow - 1)
             plmtex("b", 2.6, 0.5, 0.5, lb);
     }
-    /* colour bar */
-    plvpor(right + 0.04, right + 0.065, bottom + 0.06, top - 0.03);
-    plwind(0.0, 1.0, 100.0 * zmin, 100.0 * zmax);
-    for (int j = 0; j < NCOL; j++) {
-        double z0 = 100.0 * (zmin + (zmax - zmin) * j / NCOL);
-        double z1 = 100.0 * (zmin + (zmax - zmin) * (j + 1) / NCOL);
-        PLFLT rx[4] = {0.0, 1.0, 1.0, 0.0}, ry[4] = {z0, z0, z1, z1};
-        plcol1((j + 0.5) / NCOL);
-        plfill(4, rx, ry);
-    }
-    plcol0(C_FG);
-    plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
-    char zl[96];
-    snprintf(zl, sizeof zl, "%s  [%%]", eff_label);
-    plmtex("r", 4.2, 0.5, 0.5, zl);
+    colour_bar(&S, eff_label, right, bottom, top);
     plvpor(left, right, bottom, top);
-    plschr(0.0, 1.1);
-    char head[800];
-    snprintf(head, sizeof head, "regression surface (3.1) of %s: %s", eff_label,
-             title);
-    plmtex("t", 2.6, 0.5, 0.5, head);
-    plschr(0.0, 0.8);
-    char sub[200];
-    {
-        const char *us = strchr(names[0], '_');
-        if (us && us[1])
-            snprintf(sub, sizeof sub, "dashed: %.*s#d%s,opt#u of #gy#dT#u (3.2)",
-                     (int)(us - names[0]), names[0], us + 1);
-        else
-            snprintf(sub, sizeof sub, "dashed: %s#dopt#u of #gy#dT#u (3.2)",
-                     names[0]);
-    }
-    plmtex("t", 1.2, 0.5, 0.5, sub);
+    surface_titles(eff_label, names[0], title);
     return end(&o, err, errlen);
 }
 
