@@ -363,6 +363,17 @@ int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt 
     return -1;
 }
 
+int cli_positive_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value)
+{
+    char err[512];
+    if (cli_parse_quantity(text, dimension, value, err, sizeof err) != 0)
+        return cli_usage_error(a, "%s: %s", name, err);
+    if (!(*value > 0))
+        return cli_usage_error(a, "%s: must be positive", name);
+    return -1;
+}
+
 int cli_points_option(cli_args *a, const char *points_arg, long *npoints)
 {
     *npoints = 51;

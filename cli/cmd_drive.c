@@ -91,15 +91,10 @@ static int parse_drive_args(drive_run *R)
 
 static int parse_speed(drive_run *R)
 {
-    char err[512];
     R->v = 7.0 / 3.6;
-    if (R->speed_arg) {
-        if (cli_parse_quantity(R->speed_arg, "speed", &R->v, err, sizeof err)
-            != 0)
-            return cli_usage_error(&R->a, "--speed: %s", err);
-        if (!(R->v > 0))
-            return cli_usage_error(&R->a, "--speed: must be positive");
-    }
+    if (R->speed_arg)
+        return cli_positive_option(&R->a, "--speed", R->speed_arg, "speed",
+                                   &R->v);
     return -1;
 }
 

@@ -691,22 +691,18 @@ static int parse_throttle(field_run *R)
 {
     cli_args *a = &R->a;
     drawbar_field_spec *spec = &R->spec;
-    char err[512];
     spec->mode = DRAWBAR_FIELD_FULL_THROTTLE;
+    int pr;
     if (R->engine_arg) {
-        if (cli_parse_quantity(R->engine_arg, "angular_speed", &spec->omega_e,
-                               err, sizeof err) != 0)
-            return cli_usage_error(a, "--engine-speed: %s", err);
-        if (!(spec->omega_e > 0))
-            return cli_usage_error(a, "--engine-speed: must be positive");
+        if ((pr = cli_positive_option(a, "--engine-speed", R->engine_arg,
+                                      "angular_speed", &spec->omega_e)) >= 0)
+            return pr;
         spec->mode = DRAWBAR_FIELD_ENGINE_SPEED;
     }
     if (R->speed_arg) {
-        if (cli_parse_quantity(R->speed_arg, "speed", &spec->v, err,
-                               sizeof err) != 0)
-            return cli_usage_error(a, "--speed: %s", err);
-        if (!(spec->v > 0))
-            return cli_usage_error(a, "--speed: must be positive");
+        if ((pr = cli_positive_option(a, "--speed", R->speed_arg, "speed",
+                                      &spec->v)) >= 0)
+            return pr;
         spec->mode = DRAWBAR_FIELD_TRAVEL_SPEED;
     }
     R->one = -1;

@@ -3,6 +3,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "commands.h"
@@ -31,108 +32,133 @@ static const char solve_usage[] =
     "Exit status: 0 ok, 2 bad input, 3 pull above the traction limit,\n"
     "4 the solver did not converge, 5 output cannot be written.\n";
 
-int cmd_solve(int argc, char **argv)
-{
+typedef struct {
     cli_args a;
     cli_setup setup;
-    const char *pull_arg = NULL, *format_arg = "text";
-    const char *engine_arg = NULL, *speed_arg = NULL;
-    cli_args_init(&a, argc, argv, "drawbar solve");
-    cli_setup_init(&setup);
+    const char *pull_arg, *format_arg, *engine_arg, *speed_arg;
+    int format, sweet;
+    double F, omega_e, v;
+    drawbar_point p;
+    drawbar_engine_point e;
+} solve_run;
 
+static int parse_solve_args(solve_run *R)
+{
     const cli_opt opts[] = {
-        CLI_VALUE("--pull", &pull_arg),
-        CLI_VALUE("--format", &format_arg),
-        CLI_VALUE("--engine-speed", &engine_arg),
-        CLI_VALUE("--speed", &speed_arg),
+        CLI_VALUE("--pull", &R->pull_arg),
+        CLI_VALUE("--format", &R->format_arg),
+        CLI_VALUE("--engine-speed", &R->engine_arg),
+        CLI_VALUE("--speed", &R->speed_arg),
         CLI_END,
     };
-    int pr = cli_setup_parse(&a, &setup, solve_usage, opts);
+    int pr = cli_setup_parse(&R->a, &R->setup, solve_usage, opts);
     if (pr >= 0)
         return pr;
-
-    int format;
-    if (cli_parse_format(format_arg, 7u, &format) != 0)
-        return cli_usage_error(&a, "--format: '%s' is not one of text, csv, json",
-                               format_arg);
-    if (!pull_arg)
-        return cli_usage_error(&a, "--pull is required, e.g. --pull 27.5kN "
+    if (cli_parse_format(R->format_arg, 7u, &R->format) != 0)
+        return cli_usage_error(&R->a, "--format: '%s' is not one of text, csv, "
+                               "json", R->format_arg);
+    if (!R->pull_arg)
+        return cli_usage_error(&R->a, "--pull is required, e.g. --pull 27.5kN "
                                "(see 'drawbar solve --help')");
-    if (engine_arg && speed_arg)
-        return cli_usage_error(&a, "give either --engine-speed or --speed, "
+    if (R->engine_arg && R->speed_arg)
+        return cli_usage_error(&R->a, "give either --engine-speed or --speed, "
                                "not both");
+    return -1;
+}
 
-    int status = cli_setup_load(&setup);
-    if (status != CLI_EXIT_OK)
-        return status;
-    const drawbar_tractor *t = &setup.tractor;
-
+/* --pull (a force, a fraction of W or "sweet") and the engine point's
+ * --engine-speed or --speed, once the tractor is known. */
+static int parse_job(solve_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
     char err[256];
-    int sweet = strcmp(pull_arg, "sweet") == 0;
-    double F = 0.0;
-    if (!sweet && cli_parse_pull(pull_arg, t->W, &F, err, sizeof err) != 0)
-        return cli_usage_error(&a, "--pull: %s", err);
-    double omega_e = -1.0, v = -1.0;
-    if (engine_arg) {
-        if (cli_parse_quantity(engine_arg, "angular_speed", &omega_e, err,
-                               sizeof err) != 0)
-            return cli_usage_error(&a, "--engine-speed: %s", err);
-        if (!(omega_e > 0))
-            return cli_usage_error(&a, "--engine-speed: must be positive");
-    }
-    if (speed_arg) {
-        if (cli_parse_quantity(speed_arg, "speed", &v, err, sizeof err) != 0)
-            return cli_usage_error(&a, "--speed: %s", err);
-        if (!(v > 0))
-            return cli_usage_error(&a, "--speed: must be positive");
-    }
-    if ((engine_arg || speed_arg) && !(t->tau_tr > 0))
-        return cli_usage_error(&a, "the engine point needs the gearbox ratio:"
-                               " add --set tau_tr=VALUE");
+    R->sweet = strcmp(R->pull_arg, "sweet") == 0;
+    if (!R->sweet && cli_parse_pull(R->pull_arg, t->W, &R->F, err, sizeof err) != 0)
+        return cli_usage_error(&R->a, "--pull: %s", err);
+    R->omega_e = -1.0;
+    R->v = -1.0;
+    int pr = -1;
+    if (R->engine_arg)
+        pr = cli_positive_option(&R->a, "--engine-speed", R->engine_arg,
+                                 "angular_speed", &R->omega_e);
+    if (pr < 0 && R->speed_arg)
+        pr = cli_positive_option(&R->a, "--speed", R->speed_arg, "speed", &R->v);
+    if (pr < 0 && (R->engine_arg || R->speed_arg) && !(t->tau_tr > 0))
+        return cli_usage_error(&R->a, "the engine point needs the gearbox "
+                               "ratio: add --set tau_tr=VALUE");
+    return pr;
+}
 
+static int solve_point(solve_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
     drawbar_solver *solver = drawbar_solver_alloc(NULL);
     if (!solver) {
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    drawbar_point p;
-    memset(&p, 0, sizeof p);
-    int rc = sweet ? drawbar_sweet_spot(solver, t, &setup.soil_front,
-                                        &setup.soil_rear, &p)
-                   : drawbar_solve(solver, t, &setup.soil_front,
-                                   &setup.soil_rear, F, NULL, &p);
+    int rc = R->sweet ? drawbar_sweet_spot(solver, t, &R->setup.soil_front,
+                                           &R->setup.soil_rear, &R->p)
+                      : drawbar_solve(solver, t, &R->setup.soil_front,
+                                      &R->setup.soil_rear, R->F, NULL, &R->p);
     drawbar_solver_free(solver);
-    if (rc == DRAWBAR_ENOEQUIL && !sweet) {
-        cli_no_equilibrium(t, F, &p);
+    if (rc == DRAWBAR_ENOEQUIL && !R->sweet) {
+        cli_no_equilibrium(t, R->F, &R->p);
         return CLI_EXIT_NOEQUIL;
     }
     if (rc != DRAWBAR_OK)
-        return cli_status_exit(rc, sweet ? "sweet spot" : "solve");
-
-    drawbar_engine_point e, *ep = NULL;
-    if (engine_arg || speed_arg) {
-        rc = drawbar_driveline(t, &p, omega_e, v, &e);
+        return cli_status_exit(rc, R->sweet ? "sweet spot" : "solve");
+    if (R->engine_arg || R->speed_arg) {
+        rc = drawbar_driveline(t, &R->p, R->omega_e, R->v, &R->e);
         if (rc != DRAWBAR_OK)
             return cli_status_exit(rc, "engine point");
-        ep = &e;
     }
+    return -1;
+}
 
-    cli_point_context ctx = {setup.tractor_arg, setup.soil_front_name,
-                             setup.soil_rear_name, t};
-    switch (format) {
+static void write_point(const solve_run *R)
+{
+    const drawbar_engine_point *ep = R->engine_arg || R->speed_arg ? &R->e : NULL;
+    cli_point_context ctx = {R->setup.tractor_arg, R->setup.soil_front_name,
+                             R->setup.soil_rear_name, &R->setup.tractor};
+    switch (R->format) {
     case CLI_FORMAT_CSV:
         cli_point_csv_header(stdout, ep != NULL);
-        cli_point_csv_row(stdout, &p, ep);
+        cli_point_csv_row(stdout, &R->p, ep);
         break;
     case CLI_FORMAT_JSON:
-        cli_point_json(stdout, &p, ep);
+        cli_point_json(stdout, &R->p, ep);
         break;
     default:
-        cli_point_text(stdout, &p, ep, &ctx);
-        if (sweet)
+        cli_point_text(stdout, &R->p, ep, &ctx);
+        if (R->sweet)
             printf("\n  (the pull of the sweet operating spot, where eta_T "
                    "peaks)\n");
         break;
     }
-    return cli_finish_stdout(CLI_EXIT_OK);
+}
+
+int cmd_solve(int argc, char **argv)
+{
+    solve_run *R = calloc(1, sizeof *R);
+    if (!R) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    R->format_arg = "text";
+    cli_args_init(&R->a, argc, argv, "drawbar solve");
+    cli_setup_init(&R->setup);
+    int status = parse_solve_args(R);
+    if (status < 0 && (status = cli_setup_load(&R->setup)) == CLI_EXIT_OK)
+        status = -1;
+    if (status < 0)
+        status = parse_job(R);
+    if (status < 0)
+        status = solve_point(R);
+    if (status < 0) {
+        write_point(R);
+        status = cli_finish_stdout(CLI_EXIT_OK);
+    }
+    free(R);
+    return status;
 }

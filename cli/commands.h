@@ -147,6 +147,13 @@ void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
  * Returns the status to exit with. */
 int cli_output_finish(cli_outfile *o, int status);
 
+/* A positive quantity option `name` (e.g. "--speed") of the given
+ * dimension (cli_parse_quantity) into *value.  Returns -1 to go on, else
+ * the exit status (a usage message printed: "NAME: why" or "NAME: must
+ * be positive"). */
+int cli_positive_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value);
+
 /* The curve commands' --points (2..1e6; default 51 when points_arg is
  * NULL) into *npoints.  Returns -1 to go on, else the exit status (a usage
  * message printed). */
