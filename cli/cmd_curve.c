@@ -36,121 +36,153 @@ static const char curve_usage[] =
     "Exit status: 0 ok, 2 bad input, 3 --max-pull above the traction limit,\n"
     "4 the solver did not converge, 5 an output file cannot be written.\n";
 
-int cmd_curve(int argc, char **argv)
-{
+typedef struct {
     cli_args a;
     cli_setup setup;
-    const char *points_arg = NULL, *max_arg = NULL, *output_arg = NULL;
-    const char *plot_arg = NULL, *format_arg = NULL;
-    cli_args_init(&a, argc, argv, "drawbar curve");
-    cli_setup_init(&setup);
+    const char *points_arg, *max_arg, *output_arg, *plot_arg, *format_arg;
+    long npoints;
+    int format;
+    double F_max;
+    drawbar_point *pts;
+    drawbar_curve_info info;
+} curve_run;
 
+static int parse_curve_args(curve_run *R)
+{
+    cli_args *a = &R->a;
     const cli_opt opts[] = {
-        CLI_VALUE("--points", &points_arg),
-        CLI_VALUE("--max-pull", &max_arg),
-        CLI_VALUE("--output", &output_arg),
-        CLI_VALUE("--plot", &plot_arg),
-        CLI_VALUE("--format", &format_arg),
+        CLI_VALUE("--points", &R->points_arg),
+        CLI_VALUE("--max-pull", &R->max_arg),
+        CLI_VALUE("--output", &R->output_arg),
+        CLI_VALUE("--plot", &R->plot_arg),
+        CLI_VALUE("--format", &R->format_arg),
         CLI_END,
     };
-    int pr = cli_setup_parse(&a, &setup, curve_usage, opts);
+    int pr = cli_setup_parse(a, &R->setup, curve_usage, opts);
     if (pr >= 0)
         return pr;
-
-    long npoints;
-    int format = CLI_FORMAT_CSV;
-    if (format_arg && cli_parse_format(format_arg, 3u, &format) != 0)
-        return cli_usage_error(&a, "--format: '%s' is not one of text, csv",
-                               format_arg);
-    if ((pr = cli_points_option(&a, points_arg, &npoints)) >= 0)
+    R->format = CLI_FORMAT_CSV;
+    if (R->format_arg && cli_parse_format(R->format_arg, 3u, &R->format) != 0)
+        return cli_usage_error(a, "--format: '%s' is not one of text, csv",
+                               R->format_arg);
+    if ((pr = cli_points_option(a, R->points_arg, &R->npoints)) >= 0)
         return pr;
-    if (plot_arg && !cli_plot_device(plot_arg))
-        return cli_usage_error(&a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", plot_arg);
+    if (R->plot_arg && !cli_plot_device(R->plot_arg))
+        return cli_usage_error(a, "--plot: '%s': the file name must end in "
+                               ".svg, .png or .pdf", R->plot_arg);
+    return -1;
+}
 
-    int status = cli_setup_load(&setup);
-    if (status != CLI_EXIT_OK)
-        return status;
-    const drawbar_tractor *t = &setup.tractor;
-
-    char err[512];
-    double F_max;
-    if ((pr = cli_max_pull_option(&a, "--max-pull", max_arg, t->W, &F_max)) >= 0)
-        return pr;
-
+/* The curve; at a --max-pull above the traction limit, say so. */
+static int solve_curve(curve_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
+    const drawbar_soil *sf = &R->setup.soil_front, *sr = &R->setup.soil_rear;
     drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    drawbar_point *pts = calloc((size_t)npoints, sizeof *pts);
-    if (!solver || !pts) {
+    R->pts = calloc((size_t)R->npoints, sizeof *R->pts);
+    if (!solver || !R->pts) {
         drawbar_solver_free(solver);
-        free(pts);
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    drawbar_curve_info info;
-    memset(&info, 0, sizeof info);
-    int rc = drawbar_curve(solver, t, &setup.soil_front, &setup.soil_rear,
-                           (int)npoints, F_max, pts, &info);
-    if (rc == DRAWBAR_ENOEQUIL && F_max > 0) {
+    int rc = drawbar_curve(solver, t, sf, sr, (int)R->npoints, R->F_max,
+                           R->pts, &R->info);
+    int status = -1;
+    if (rc == DRAWBAR_ENOEQUIL && R->F_max > 0) {
         drawbar_point lim;
-        int rl = drawbar_traction_limit(solver, t, &setup.soil_front,
-                                        &setup.soil_rear, &lim);
-        drawbar_solver_free(solver);
-        free(pts);
-        if (rl != DRAWBAR_OK)
-            return cli_status_exit(rc, "curve");
-        cli_no_equilibrium(t, F_max, &lim);
-        return CLI_EXIT_NOEQUIL;
+        if (drawbar_traction_limit(solver, t, sf, sr, &lim) != DRAWBAR_OK) {
+            status = cli_status_exit(rc, "curve");
+        } else {
+            cli_no_equilibrium(t, R->F_max, &lim);
+            status = CLI_EXIT_NOEQUIL;
+        }
+    } else if (rc != DRAWBAR_OK) {
+        status = cli_status_exit(rc, "curve");
     }
     drawbar_solver_free(solver);
-    if (rc != DRAWBAR_OK) {
-        free(pts);
-        return cli_status_exit(rc, "curve");
+    return status;
+}
+
+static void curve_csv(FILE *f, const curve_run *R)
+{
+    cli_point_csv_header(f, 0);
+    for (long i = 0; i < R->npoints; i++)
+        cli_point_csv_row(f, &R->pts[i], NULL);
+}
+
+/* What goes to standard output: the CSV, the table and the summary, or the
+ * summary alone. */
+static void curve_stdout(const curve_run *R)
+{
+    const drawbar_tractor *t = &R->setup.tractor;
+    cli_point_context ctx = {R->setup.tractor_arg, R->setup.soil_front_name,
+                             R->setup.soil_rear_name, t};
+    size_t n = (size_t)R->npoints;
+    double last = R->pts[n - 1].F_DP;
+    if (!R->output_arg && R->format == CLI_FORMAT_CSV
+        && (R->format_arg || !R->plot_arg)) {
+        curve_csv(stdout, R);
+    } else if (!R->output_arg && R->format == CLI_FORMAT_TEXT) {
+        cli_curve_text_table(stdout, R->pts, n);
+        fputc('\n', stdout);
+        cli_curve_summary(stdout, &R->info, n, last, &ctx);
+    } else if (!(R->output_arg && strcmp(R->output_arg, "-") == 0)) {
+        cli_curve_summary(stdout, &R->info, n, last, &ctx);
     }
+}
 
-    cli_point_context ctx = {setup.tractor_arg, setup.soil_front_name,
-                             setup.soil_rear_name, t};
-    double last = pts[npoints - 1].F_DP;
-    status = CLI_EXIT_OK;
+static int plot_curve(const curve_run *R)
+{
+    char title[512], err[512];
+    cli_setup_title(&R->setup, "", title, sizeof title);
+    fflush(stdout);
+    if (cli_plot_curve(R->plot_arg, R->pts, (size_t)R->npoints, &R->info,
+                       R->setup.tractor.W, title, err, sizeof err) != 0) {
+        cli_error_msg("%s", err);
+        return CLI_EXIT_WRITE;
+    }
+    return CLI_EXIT_OK;
+}
 
-    /* The CSV is written to its temporary file now and committed only after
-     * the figure: a command that fails leaves no output file at all. */
+/* The CSV is written to its temporary file now and committed only after
+ * the figure: a command that fails leaves no output file at all. */
+static int write_curve(const curve_run *R)
+{
+    char err[512];
     cli_outfile o;
-    if (output_arg) {
-        if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, err,
+    if (R->output_arg) {
+        if (cli_outfile_open(&o, R->output_arg, CLI_OUTFILE_STREAM, err,
                              sizeof err) != 0) {
             cli_error_msg("%s", err);
-            free(pts);
             return CLI_EXIT_WRITE;
         }
-        cli_point_csv_header(o.f, 0);
-        for (long i = 0; i < npoints; i++)
-            cli_point_csv_row(o.f, &pts[i], NULL);
+        curve_csv(o.f, R);
     }
-
-    if (!output_arg && format == CLI_FORMAT_CSV && (format_arg || !plot_arg)) {
-        cli_point_csv_header(stdout, 0);
-        for (long i = 0; i < npoints; i++)
-            cli_point_csv_row(stdout, &pts[i], NULL);
-    } else if (!output_arg && format == CLI_FORMAT_TEXT) {
-        cli_curve_text_table(stdout, pts, (size_t)npoints);
-        fputc('\n', stdout);
-        cli_curve_summary(stdout, &info, (size_t)npoints, last, &ctx);
-    } else if (!(output_arg && strcmp(output_arg, "-") == 0)) {
-        cli_curve_summary(stdout, &info, (size_t)npoints, last, &ctx);
-    }
-
-    if (plot_arg) {
-        char title[512];
-        cli_setup_title(&setup, "", title, sizeof title);
-        fflush(stdout);
-        if (cli_plot_curve(plot_arg, pts, (size_t)npoints, &info, t->W, title,
-                           err, sizeof err) != 0) {
-            cli_error_msg("%s", err);
-            status = CLI_EXIT_WRITE;
-        }
-    }
-    if (output_arg)
+    curve_stdout(R);
+    int status = R->plot_arg ? plot_curve(R) : CLI_EXIT_OK;
+    if (R->output_arg)
         status = cli_output_finish(&o, status);
-    free(pts);
     return cli_finish_stdout(status);
+}
+
+int cmd_curve(int argc, char **argv)
+{
+    curve_run *R = calloc(1, sizeof *R);
+    if (!R) {
+        cli_error_msg("out of memory");
+        return CLI_EXIT_INTERNAL;
+    }
+    cli_args_init(&R->a, argc, argv, "drawbar curve");
+    cli_setup_init(&R->setup);
+    int status = parse_curve_args(R);
+    if (status < 0 && (status = cli_setup_load(&R->setup)) == CLI_EXIT_OK)
+        status = cli_max_pull_option(&R->a, "--max-pull", R->max_arg,
+                                     R->setup.tractor.W, &R->F_max);
+    if (status < 0)
+        status = solve_curve(R);
+    if (status < 0)
+        status = write_curve(R);
+    free(R->pts);
+    free(R);
+    return status;
 }
