@@ -595,11 +595,9 @@ static void ballast_report(const ballast_run *R)
 
 int cmd_ballast(int argc, char **argv)
 {
-    ballast_run *R = calloc(1, sizeof *R);
-    if (!R) {
-        cli_error_msg("out of memory");
+    ballast_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
         return CLI_EXIT_INTERNAL;
-    }
     cli_args_init(&R->a, argc, argv, "drawbar ballast");
     cli_setup_init(&R->setup);
     int status = parse_ballast_args(R);

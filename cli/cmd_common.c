@@ -13,6 +13,8 @@
 #include <string.h>
 
 #include "input.h"
+#include "output.h"
+#include "plot.h"
 #include "units.h"
 
 const char cli_setup_help[] =
@@ -360,6 +362,31 @@ int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt 
         }
         return cli_args_unknown(a);
     }
+    return -1;
+}
+
+void *cli_alloc_run(size_t size)
+{
+    void *p = calloc(1, size);
+    if (!p)
+        cli_error_msg("out of memory");
+    return p;
+}
+
+int cli_format_option(cli_args *a, const char *text, unsigned allowed,
+                      int *format)
+{
+    if (cli_parse_format(text, allowed, format) == 0)
+        return -1;
+    return cli_usage_error(a, "--format: '%s' is not one of text, csv%s", text,
+                           allowed & 4u ? ", json" : "");
+}
+
+int cli_plot_option(cli_args *a, const char *plot_arg)
+{
+    if (plot_arg && !cli_plot_device(plot_arg))
+        return cli_usage_error(a, "--plot: '%s': the file name must end in "
+                               ".svg, .png or .pdf", plot_arg);
     return -1;
 }
 

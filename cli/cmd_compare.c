@@ -312,14 +312,13 @@ static int parse_compare_args(compare_cmd *C)
         && (C->nmodels = parse_models(a, C->models_arg, C->models)) < 0)
         return CLI_EXIT_USAGE;
     C->format = CLI_FORMAT_TEXT;
-    if (C->format_arg && cli_parse_format(C->format_arg, 7u, &C->format) != 0)
-        return cli_usage_error(a, "--format: '%s' is not one of text, csv, "
-                               "json", C->format_arg);
+    if (C->format_arg
+        && (pr = cli_format_option(a, C->format_arg, 7u, &C->format)) >= 0)
+        return pr;
     if ((pr = cli_points_option(a, C->points_arg, &C->npoints)) >= 0)
         return pr;
-    if (C->plot_arg && !cli_plot_device(C->plot_arg))
-        return cli_usage_error(a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", C->plot_arg);
+    if ((pr = cli_plot_option(a, C->plot_arg)) >= 0)
+        return pr;
     return -1;
 }
 
@@ -453,11 +452,9 @@ static int output_compare(compare_cmd *C)
 
 int cmd_compare(int argc, char **argv)
 {
-    compare_cmd *C = calloc(1, sizeof *C);
-    if (!C) {
-        cli_error_msg("out of memory");
+    compare_cmd *C = cli_alloc_run(sizeof *C);
+    if (!C)
         return CLI_EXIT_INTERNAL;
-    }
     cli_args_init(&C->a, argc, argv, "drawbar compare");
     cli_setup_init(&C->setup);
     int status = parse_compare_args(C);

@@ -62,14 +62,13 @@ static int parse_curve_args(curve_run *R)
     if (pr >= 0)
         return pr;
     R->format = CLI_FORMAT_CSV;
-    if (R->format_arg && cli_parse_format(R->format_arg, 3u, &R->format) != 0)
-        return cli_usage_error(a, "--format: '%s' is not one of text, csv",
-                               R->format_arg);
+    if (R->format_arg
+        && (pr = cli_format_option(a, R->format_arg, 3u, &R->format)) >= 0)
+        return pr;
     if ((pr = cli_points_option(a, R->points_arg, &R->npoints)) >= 0)
         return pr;
-    if (R->plot_arg && !cli_plot_device(R->plot_arg))
-        return cli_usage_error(a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", R->plot_arg);
+    if ((pr = cli_plot_option(a, R->plot_arg)) >= 0)
+        return pr;
     return -1;
 }
 
@@ -167,11 +166,9 @@ static int write_curve(const curve_run *R)
 
 int cmd_curve(int argc, char **argv)
 {
-    curve_run *R = calloc(1, sizeof *R);
-    if (!R) {
-        cli_error_msg("out of memory");
+    curve_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
         return CLI_EXIT_INTERNAL;
-    }
     cli_args_init(&R->a, argc, argv, "drawbar curve");
     cli_setup_init(&R->setup);
     int status = parse_curve_args(R);

@@ -80,12 +80,10 @@ static int parse_drive_args(drive_run *R)
         if (cli_args_int(&R->a, R->points_arg, 2, 100000, &R->npoints) != 0)
             return CLI_EXIT_USAGE;
     }
-    if (cli_parse_format(R->format_arg, 3u, &R->format) != 0)
-        return cli_usage_error(&R->a, "--format: '%s' is not one of text, csv",
-                               R->format_arg);
-    if (R->plot_arg && !cli_plot_device(R->plot_arg))
-        return cli_usage_error(&R->a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", R->plot_arg);
+    if ((pr = cli_format_option(&R->a, R->format_arg, 3u, &R->format)) >= 0)
+        return pr;
+    if ((pr = cli_plot_option(&R->a, R->plot_arg)) >= 0)
+        return pr;
     return -1;
 }
 
@@ -242,11 +240,9 @@ static int plot_drives(const drive_run *R)
 
 int cmd_compare_drive(int argc, char **argv)
 {
-    drive_run *R = calloc(1, sizeof *R);
-    if (!R) {
-        cli_error_msg("out of memory");
+    drive_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
         return CLI_EXIT_INTERNAL;
-    }
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar compare-drive");
     cli_setup_init(&R->setup);

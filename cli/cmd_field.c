@@ -596,9 +596,9 @@ static int parse_field_args(field_run *R)
 static int check_field_args(field_run *R)
 {
     cli_args *a = &R->a;
-    if (cli_parse_format(R->format_arg, 7u, &R->format) != 0)
-        return cli_usage_error(a, "--format: '%s' is not one of text, csv, "
-                               "json", R->format_arg);
+    int pr;
+    if ((pr = cli_format_option(a, R->format_arg, 7u, &R->format)) >= 0)
+        return pr;
     if (!R->pull_arg == !R->impl_arg)
         return cli_usage_error(a, "give either --pull or --implement (see "
                                "'drawbar field --help')");
@@ -615,9 +615,8 @@ static int check_field_args(field_run *R)
             return cli_usage_error(a, "--best: '%s' is not one of power, "
                                    "fuel", R->best_arg);
     }
-    if (R->plot_arg && !cli_plot_device(R->plot_arg))
-        return cli_usage_error(a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", R->plot_arg);
+    if ((pr = cli_plot_option(a, R->plot_arg)) >= 0)
+        return pr;
     return -1;
 }
 
@@ -816,11 +815,9 @@ static int output_field(field_run *R)
 
 int cmd_field(int argc, char **argv)
 {
-    field_run *R = calloc(1, sizeof *R);
-    if (!R) {
-        cli_error_msg("out of memory");
+    field_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
         return CLI_EXIT_INTERNAL;
-    }
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar field");
     cli_setup_init(&R->setup);

@@ -54,9 +54,8 @@ static int parse_solve_args(solve_run *R)
     int pr = cli_setup_parse(&R->a, &R->setup, solve_usage, opts);
     if (pr >= 0)
         return pr;
-    if (cli_parse_format(R->format_arg, 7u, &R->format) != 0)
-        return cli_usage_error(&R->a, "--format: '%s' is not one of text, csv, "
-                               "json", R->format_arg);
+    if ((pr = cli_format_option(&R->a, R->format_arg, 7u, &R->format)) >= 0)
+        return pr;
     if (!R->pull_arg)
         return cli_usage_error(&R->a, "--pull is required, e.g. --pull 27.5kN "
                                "(see 'drawbar solve --help')");
@@ -140,11 +139,9 @@ static void write_point(const solve_run *R)
 
 int cmd_solve(int argc, char **argv)
 {
-    solve_run *R = calloc(1, sizeof *R);
-    if (!R) {
-        cli_error_msg("out of memory");
+    solve_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
         return CLI_EXIT_INTERNAL;
-    }
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar solve");
     cli_setup_init(&R->setup);

@@ -952,11 +952,9 @@ static int study_execute(study *S)
 
 int cli_study_run(int argc, char **argv, FILE *out)
 {
-    study *S = calloc(1, sizeof *S);
-    if (!S) {
-        cli_error_msg("out of memory");
+    study *S = cli_alloc_run(sizeof *S);
+    if (!S)
         return CLI_EXIT_INTERNAL;
-    }
     S->t_start = now_seconds();
     int status = study_prepare(S, argc, argv);
     if (status < 0) {

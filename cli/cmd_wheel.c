@@ -139,9 +139,8 @@ static int parse_wheel_args(wheel_run *R)
     int pr = cli_setup_parse(&R->a, NULL, wheel_usage, opts);
     if (pr >= 0)
         return pr;
-    if (cli_parse_format(R->format_arg, 7u, &R->format) != 0)
-        return cli_usage_error(&R->a, "--format: '%s' is not one of text, csv, "
-                               "json", R->format_arg);
+    if ((pr = cli_format_option(&R->a, R->format_arg, 7u, &R->format)) >= 0)
+        return pr;
     const char *missing = !R->radius_arg ? "--radius" : !R->width_arg ? "--width"
                         : !R->load_arg   ? "--load"   : !R->slip_arg  ? "--slip"
                         : NULL;
@@ -257,11 +256,9 @@ static void write_wheel(const wheel_run *R)
 
 int cmd_wheel(int argc, char **argv)
 {
-    wheel_run *R = calloc(1, sizeof *R);
-    if (!R) {
-        cli_error_msg("out of memory");
+    wheel_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
         return CLI_EXIT_INTERNAL;
-    }
     R->soil_arg = "lete-sand";
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar wheel");

@@ -147,6 +147,20 @@ void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
  * Returns the status to exit with. */
 int cli_output_finish(cli_outfile *o, int status);
 
+/* A zeroed block of size bytes for a command's state, or NULL after
+ * printing "out of memory". */
+void *cli_alloc_run(size_t size);
+
+/* --format TEXT into *format (cli_parse_format with the allowed formats:
+ * 1 text, 2 csv, 4 json).  Returns -1 to go on, else the exit status (a
+ * usage message naming the allowed formats printed). */
+int cli_format_option(cli_args *a, const char *text, unsigned allowed,
+                      int *format);
+
+/* --plot FILE (may be NULL): its extension must name a PLplot device.
+ * Returns -1 to go on, else the exit status (a usage message printed). */
+int cli_plot_option(cli_args *a, const char *plot_arg);
+
 /* A positive quantity option `name` (e.g. "--speed") of the given
  * dimension (cli_parse_quantity) into *value.  Returns -1 to go on, else
  * the exit status (a usage message printed: "NAME: why" or "NAME: must
