@@ -174,50 +174,53 @@ int cli_compare_curves(drawbar_solver *solver, const drawbar_tractor *t,
     return DRAWBAR_OK;
 }
 
-/* The summary as text, CSV or JSON. */
-static void print_summary(FILE *f, int format, const compare_run *runs,
-                          int n, long npoints, double F_max,
-                          const cli_setup *s)
+/* The sweet-spot columns of one model: name, traction limit (N and per
+ * W), pull, F_DP/W, s_f, s_r, eta_T; with the separators of CSV (json 0)
+ * or JSON (json 1). */
+static void summary_values(FILE *f, int json, const compare_run *r,
+                           const drawbar_tractor *t)
 {
-    const drawbar_tractor *t = &s->tractor;
-    if (format == CLI_FORMAT_CSV) {
-        fprintf(f, "model,traction_limit,traction_limit_over_W,F_DP_sweet,"
-                   "F_DP_over_W_sweet,s_f,s_r,eta_T,eta_S,eta_M\n");
-        for (int i = 0; i < n; i++) {
-            const drawbar_point *sw = &runs[i].info.sweet;
-            fprintf(f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
-                    drawbar_wheel_model_name(runs[i].model),
-                    runs[i].info.traction_limit,
-                    runs[i].info.traction_limit / t->W, sw->F_DP,
-                    sw->F_DP_over_W, sw->s_f, sw->s_r, sw->eta_T);
-            if (sw->K_P_defined)
-                fprintf(f, "%.10g", sw->eta_S);
-            fprintf(f, ",%.10g\n", sw->eta_M);
-        }
-        return;
+    const drawbar_point *sw = &r->info.sweet;
+    fprintf(f, json ? "  {\"model\": \"%s\", \"traction_limit\": %.10g, "
+                      "\"traction_limit_over_W\": %.10g, \"F_DP_sweet\": "
+                      "%.10g, \"F_DP_over_W_sweet\": %.10g, \"s_f\": %.10g, "
+                      "\"s_r\": %.10g, \"eta_T\": %.10g, \"eta_S\": "
+                    : "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
+            drawbar_wheel_model_name(r->model), r->info.traction_limit,
+            r->info.traction_limit / t->W, sw->F_DP, sw->F_DP_over_W, sw->s_f,
+            sw->s_r, sw->eta_T);
+    if (sw->K_P_defined)
+        fprintf(f, "%.10g", sw->eta_S);
+    else if (json)
+        fprintf(f, "null");
+}
+
+static void summary_csv(FILE *f, const compare_run *runs, int n,
+                        const drawbar_tractor *t)
+{
+    fprintf(f, "model,traction_limit,traction_limit_over_W,F_DP_sweet,"
+               "F_DP_over_W_sweet,s_f,s_r,eta_T,eta_S,eta_M\n");
+    for (int i = 0; i < n; i++) {
+        summary_values(f, 0, &runs[i], t);
+        fprintf(f, ",%.10g\n", runs[i].info.sweet.eta_M);
     }
-    if (format == CLI_FORMAT_JSON) {
-        fprintf(f, "[\n");
-        for (int i = 0; i < n; i++) {
-            const drawbar_point *sw = &runs[i].info.sweet;
-            fprintf(f, "  {\"model\": \"%s\", \"traction_limit\": %.10g, "
-                       "\"traction_limit_over_W\": %.10g, \"F_DP_sweet\": "
-                       "%.10g, \"F_DP_over_W_sweet\": %.10g, \"s_f\": %.10g, "
-                       "\"s_r\": %.10g, \"eta_T\": %.10g, \"eta_S\": ",
-                    drawbar_wheel_model_name(runs[i].model),
-                    runs[i].info.traction_limit,
-                    runs[i].info.traction_limit / t->W, sw->F_DP,
-                    sw->F_DP_over_W, sw->s_f, sw->s_r, sw->eta_T);
-            if (sw->K_P_defined)
-                fprintf(f, "%.10g", sw->eta_S);
-            else
-                fprintf(f, "null");
-            fprintf(f, ", \"eta_M\": %.10g}%s\n", sw->eta_M,
-                    i + 1 < n ? "," : "");
-        }
-        fprintf(f, "]\n");
-        return;
+}
+
+static void summary_json(FILE *f, const compare_run *runs, int n,
+                         const drawbar_tractor *t)
+{
+    fprintf(f, "[\n");
+    for (int i = 0; i < n; i++) {
+        summary_values(f, 1, &runs[i], t);
+        fprintf(f, ", \"eta_M\": %.10g}%s\n", runs[i].info.sweet.eta_M,
+                i + 1 < n ? "," : "");
     }
+    fprintf(f, "]\n");
+}
+
+static void summary_head(FILE *f, long npoints, double F_max,
+                         const cli_setup *s)
+{
     if (strcmp(s->soil_front_name, s->soil_rear_name) == 0)
         fprintf(f, "Tyre models compared: tractor %s on %s\n", s->tractor_arg,
                 s->soil_front_name);
@@ -238,6 +241,42 @@ static void print_summary(FILE *f, int format, const compare_run *runs,
             "s_r");
     fprintf(f, "  %-12s %8s %8s  %8s %8s  %8s %8s %8s %8s %8s\n", "", "", "",
             "", "", "%", "%", "%", "%", "%");
+}
+
+/* The spread of the peak eta_T over the models. */
+static void summary_spread(FILE *f, const compare_run *runs, int n)
+{
+    int lo = 0, hi = 0;
+    for (int i = 1; i < n; i++) {
+        if (runs[i].info.sweet.eta_T < runs[lo].info.sweet.eta_T)
+            lo = i;
+        if (runs[i].info.sweet.eta_T > runs[hi].info.sweet.eta_T)
+            hi = i;
+    }
+    fprintf(f, "\n  peak eta_T from %.2f %% (%s) to %.2f %% (%s): the "
+               "models differ by %.2f points\n",
+            100.0 * runs[lo].info.sweet.eta_T,
+            drawbar_wheel_model_name(runs[lo].model),
+            100.0 * runs[hi].info.sweet.eta_T,
+            drawbar_wheel_model_name(runs[hi].model),
+            100.0 * (runs[hi].info.sweet.eta_T - runs[lo].info.sweet.eta_T));
+}
+
+/* The summary as text, CSV or JSON. */
+static void print_summary(FILE *f, int format, const compare_run *runs,
+                          int n, long npoints, double F_max,
+                          const cli_setup *s)
+{
+    const drawbar_tractor *t = &s->tractor;
+    if (format == CLI_FORMAT_CSV) {
+        summary_csv(f, runs, n, t);
+        return;
+    }
+    if (format == CLI_FORMAT_JSON) {
+        summary_json(f, runs, n, t);
+        return;
+    }
+    summary_head(f, npoints, F_max, s);
     for (int i = 0; i < n; i++) {
         const drawbar_curve_info *in = &runs[i].info;
         const drawbar_point *sw = &in->sweet;
@@ -252,23 +291,8 @@ static void print_summary(FILE *f, int format, const compare_run *runs,
         fprintf(f, " %8.2f %8.2f %8.2f\n", 100.0 * sw->eta_M,
                 100.0 * sw->s_f, 100.0 * sw->s_r);
     }
-    if (n > 1) {
-        int lo = 0, hi = 0;
-        for (int i = 1; i < n; i++) {
-            if (runs[i].info.sweet.eta_T < runs[lo].info.sweet.eta_T)
-                lo = i;
-            if (runs[i].info.sweet.eta_T > runs[hi].info.sweet.eta_T)
-                hi = i;
-        }
-        fprintf(f, "\n  peak eta_T from %.2f %% (%s) to %.2f %% (%s): the "
-                   "models differ by %.2f points\n",
-                100.0 * runs[lo].info.sweet.eta_T,
-                drawbar_wheel_model_name(runs[lo].model),
-                100.0 * runs[hi].info.sweet.eta_T,
-                drawbar_wheel_model_name(runs[hi].model),
-                100.0 * (runs[hi].info.sweet.eta_T
-                         - runs[lo].info.sweet.eta_T));
-    }
+    if (n > 1)
+        summary_spread(f, runs, n);
 }
 
 typedef struct {
