@@ -78,47 +78,27 @@ static int finish(cli_outfile *o, char *err, size_t errlen)
     return cli_plot_end(o, err, errlen);
 }
 
-int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
-                        int ngears, double limit_F,
-                        const drawbar_implement *draft, const double *op_v,
-                        const double *op_F, int nops, int best,
-                        const char *title, char *err, size_t errlen)
+/* Two scratch arrays of n points and the figure begun: 0, or -1 with err
+ * (nothing to free then). */
+static int begin_xy(const char *path, cli_outfile *o, size_t n, PLFLT **x,
+                    PLFLT **y, char *err, size_t errlen)
 {
-    size_t nmax = 2;
-    double vmax = 0.0;
-    for (int k = 0; k < ngears; k++) {
-        nmax = gears[k].n > nmax ? gears[k].n : nmax;
-        for (size_t i = 0; i < gears[k].n; i++)
-            vmax = fmax(vmax, gears[k].v[i] * 3.6);
-    }
-    PLFLT *x = malloc((nmax + 201) * sizeof *x), *y = malloc((nmax + 201) * sizeof *y);
-    if (!x || !y) {
-        free(x);
-        free(y);
+    *x = malloc(n * sizeof **x);
+    *y = malloc(n * sizeof **y);
+    if (!*x || !*y) {
         snprintf(err, errlen, "out of memory");
-        return -1;
+    } else if (begin(path, o, err, errlen) == 0) {
+        return 0;
     }
-    cli_outfile o;
-    if (begin(path, &o, err, errlen) != 0) {
-        free(x);
-        free(y);
-        return -1;
-    }
-    double xhi = nice(vmax * 1.02), yhi = nice(limit_F * 1e-3 * 1.12);
-    plvpor(0.09, 0.95, 0.10, 0.87);
-    plwind(0.0, xhi, 0.0, yhi);
-    frame();
-    plcol0(C_FG);
-    plmtex("b", 3.0, 0.5, 0.5, "travel speed  v  [km/h]");
-    plmtex("l", 3.2, 0.5, 0.5, "drawbar pull  F#dDP#u  [kN]");
-    plschr(0.0, 1.2);
-    plmtex("t", 3.2, 0.5, 0.5, title);
-    plschr(0.0, 0.85);
-    plmtex("t", 1.8, 0.5, 0.5,
-           "full throttle, one curve per gear; traction limit in red"
-           "; operating points marked");
-    plschr(0.0, 1.0);
+    free(*x);
+    free(*y);
+    return -1;
+}
 
+/* Each gear's full-throttle curve with its name at its largest pull. */
+static void gear_curves(const cli_gear_curve *gears, int ngears, double yhi,
+                        PLFLT *x, PLFLT *y)
+{
     for (int k = 0; k < ngears; k++) {
         int m = 0;
         for (size_t i = 0; i < gears[k].n; i++) {
@@ -138,33 +118,43 @@ int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
             plschr(0.0, 1.0);
         }
     }
-    /* traction limit */
-    {
-        PLFLT lx[2] = {0.0, xhi}, ly[2] = {limit_F * 1e-3, limit_F * 1e-3};
-        cli_plot_line(lx, ly, 2, C_LIMIT, 2.5, 2);
-        char lab[80];
-        snprintf(lab, sizeof lab, "traction limit %.1f kN", limit_F * 1e-3);
-        plcol0(C_LIMIT);
-        plptex(0.98 * xhi, limit_F * 1e-3 + 0.015 * yhi, 1.0, 0.0, 1.0, lab);
+}
+
+static void limit_line(double limit_F, double xhi, double yhi)
+{
+    PLFLT lx[2] = {0.0, xhi}, ly[2] = {limit_F * 1e-3, limit_F * 1e-3};
+    cli_plot_line(lx, ly, 2, C_LIMIT, 2.5, 2);
+    char lab[80];
+    snprintf(lab, sizeof lab, "traction limit %.1f kN", limit_F * 1e-3);
+    plcol0(C_LIMIT);
+    plptex(0.98 * xhi, limit_F * 1e-3 + 0.015 * yhi, 1.0, 0.0, 1.0, lab);
+}
+
+/* The implement's draft D(v) over 201 speeds up to the top of the plot. */
+static void draft_curve(const drawbar_implement *draft, double xhi, double yhi,
+                        PLFLT *x, PLFLT *y)
+{
+    int m = 0;
+    for (int i = 0; i <= 200; i++) {
+        double v = xhi * i / 200.0;
+        double D = drawbar_implement_draft(draft, v / 3.6) * 1e-3;
+        if (D > yhi)
+            break;
+        x[m] = v;
+        y[m] = D;
+        m++;
     }
-    if (draft) {
-        int m = 0;
-        for (int i = 0; i <= 200; i++) {
-            double v = xhi * i / 200.0;
-            double D = drawbar_implement_draft(draft, v / 3.6) * 1e-3;
-            if (D > yhi)
-                break;
-            x[m] = v;
-            y[m] = D;
-            m++;
-        }
-        cli_plot_line(x, y, m, C_DRAFT, 3.0, 3);
-        if (m > 1) {
-            plcol0(C_DRAFT);
-            plptex(x[m - 1], y[m - 1] + 0.02 * yhi, 1.0, 0.0, 1.0,
-                   "implement draft");
-        }
+    cli_plot_line(x, y, m, C_DRAFT, 3.0, 3);
+    if (m > 1) {
+        plcol0(C_DRAFT);
+        plptex(x[m - 1], y[m - 1] + 0.02 * yhi, 1.0, 0.0, 1.0,
+               "implement draft");
     }
+}
+
+static void operating_points(const double *op_v, const double *op_F, int nops,
+                             int best, double xhi, double yhi)
+{
     for (int i = 0; i < nops; i++) {
         PLFLT px = op_v[i] * 3.6, py = op_F[i] * 1e-3;
         plcol0(C_FG);
@@ -177,6 +167,44 @@ int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
         plptex(op_v[best] * 3.6 + 0.01 * xhi, op_F[best] * 1e-3 - 0.04 * yhi,
                1.0, 0.0, 0.0, "best gear");
     }
+}
+
+int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
+                        int ngears, double limit_F,
+                        const drawbar_implement *draft, const double *op_v,
+                        const double *op_F, int nops, int best,
+                        const char *title, char *err, size_t errlen)
+{
+    size_t nmax = 2;
+    double vmax = 0.0;
+    for (int k = 0; k < ngears; k++) {
+        nmax = gears[k].n > nmax ? gears[k].n : nmax;
+        for (size_t i = 0; i < gears[k].n; i++)
+            vmax = fmax(vmax, gears[k].v[i] * 3.6);
+    }
+    PLFLT *x, *y;
+    cli_outfile o;
+    if (begin_xy(path, &o, nmax + 201, &x, &y, err, errlen) != 0)
+        return -1;
+    double xhi = nice(vmax * 1.02), yhi = nice(limit_F * 1e-3 * 1.12);
+    plvpor(0.09, 0.95, 0.10, 0.87);
+    plwind(0.0, xhi, 0.0, yhi);
+    frame();
+    plcol0(C_FG);
+    plmtex("b", 3.0, 0.5, 0.5, "travel speed  v  [km/h]");
+    plmtex("l", 3.2, 0.5, 0.5, "drawbar pull  F#dDP#u  [kN]");
+    plschr(0.0, 1.2);
+    plmtex("t", 3.2, 0.5, 0.5, title);
+    plschr(0.0, 0.85);
+    plmtex("t", 1.8, 0.5, 0.5,
+           "full throttle, one curve per gear; traction limit in red"
+           "; operating points marked");
+    plschr(0.0, 1.0);
+    gear_curves(gears, ngears, yhi, x, y);
+    limit_line(limit_F, xhi, yhi);
+    if (draft)
+        draft_curve(draft, xhi, yhi, x, y);
+    operating_points(op_v, op_F, nops, best, xhi, yhi);
     free(x);
     free(y);
     return finish(&o, err, errlen);
@@ -188,19 +216,10 @@ int cli_plot_drive_compare(const char *path, const drawbar_point *a,
                            size_t errlen)
 {
     size_t n = na > nb ? na : nb;
-    PLFLT *x = malloc((n + 1) * sizeof *x), *y = malloc((n + 1) * sizeof *y);
-    if (!x || !y) {
-        free(x);
-        free(y);
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
+    PLFLT *x, *y;
     cli_outfile o;
-    if (begin(path, &o, err, errlen) != 0) {
-        free(x);
-        free(y);
+    if (begin_xy(path, &o, n + 1, &x, &y, err, errlen) != 0)
         return -1;
-    }
     double xmax = 0.0;
     for (size_t i = 0; i < na; i++)
         xmax = fmax(xmax, a[i].F_DP_over_W);
