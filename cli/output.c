@@ -211,9 +211,9 @@ static void axle_row(FILE *f, const char *label, const char *fmt, double xf,
     }
 }
 
-void cli_point_text(FILE *f, const drawbar_point *p,
-                    const drawbar_engine_point *e,
-                    const cli_point_context *ctx)
+/* The heading of the point: tractor, soils and pull. */
+static void point_head(FILE *f, const drawbar_point *p,
+                       const cli_point_context *ctx)
 {
     const drawbar_tractor *t = ctx ? ctx->t : NULL;
     fprintf(f, "Operating point (drawbar %s)\n", DRAWBAR_VERSION);
@@ -240,7 +240,11 @@ void cli_point_text(FILE *f, const drawbar_point *p,
     fputs("  (F_DP/W = ", f);
     num(f, "%.4f", p->F_DP_over_W, 1.0);
     fputs(")\n\n", f);
+}
 
+/* The per-axle table. */
+static void point_axles(FILE *f, const drawbar_point *p)
+{
     fprintf(f, "  %-30s%11s %5s%11s\n", "", "front axle", "", "rear axle");
     axle_row(f, "slip s", "%11.3f", p->s_f, p->s_r, 100.0, "%");
     axle_row(f, "entry angle theta_1", "%11.3f", p->theta_1f, p->theta_1r,
@@ -257,7 +261,10 @@ void cli_point_text(FILE *f, const drawbar_point *p,
         fputs("  (an empirical tyre model: contact angles and sinkage are not"
               " defined)\n", f);
     fputc('\n', f);
+}
 
+static void point_efficiencies(FILE *f, const drawbar_point *p)
+{
     fprintf(f, "  %-30s", "pull distribution K_P");
     if (p->K_P_defined && isfinite(p->K_P))
         fprintf(f, "%.4f\n", p->K_P);
@@ -274,25 +281,36 @@ void cli_point_text(FILE *f, const drawbar_point *p,
     num(f, "%.2f %%\n", p->eta_M, 100.0);
     fprintf(f, "  %-30s", "power delivery eff. eta_T");
     num(f, "%.2f %%\n", p->eta_T, 100.0);
+}
 
-    if (e) {
-        fputc('\n', f);
-        fprintf(f, "  %-30s", "engine speed omega_e");
-        num(f, "%.0f rpm", e->omega_e, 60.0 / (2.0 * 3.14159265358979323846));
-        num(f, " (%.2f rad/s)\n", e->omega_e, 1.0);
-        fprintf(f, "  %-30s", "travel speed v");
-        num(f, "%.2f km/h", e->v, 3.6);
-        num(f, " (%.3f m/s)\n", e->v, 1.0);
-        fprintf(f, "  %-30s", "gearbox output torque M_tr");
-        num(f, "%.1f N·m\n", e->M_tr, 1.0);
-        fprintf(f, "  %-30s", "engine torque M_e");
-        num(f, "%.1f N·m\n", e->M_e, 1.0);
-        fprintf(f, "  %-30s", "drawbar power P_drawbar");
-        num(f, "%.2f kW\n", e->P_drawbar, 1e-3);
-        fprintf(f, "  %-30s", "engine power P_engine");
-        num(f, "%.2f kW\n", e->P_engine, 1e-3);
-    }
+static void point_engine(FILE *f, const drawbar_engine_point *e)
+{
+    fputc('\n', f);
+    fprintf(f, "  %-30s", "engine speed omega_e");
+    num(f, "%.0f rpm", e->omega_e, 60.0 / (2.0 * 3.14159265358979323846));
+    num(f, " (%.2f rad/s)\n", e->omega_e, 1.0);
+    fprintf(f, "  %-30s", "travel speed v");
+    num(f, "%.2f km/h", e->v, 3.6);
+    num(f, " (%.3f m/s)\n", e->v, 1.0);
+    fprintf(f, "  %-30s", "gearbox output torque M_tr");
+    num(f, "%.1f N·m\n", e->M_tr, 1.0);
+    fprintf(f, "  %-30s", "engine torque M_e");
+    num(f, "%.1f N·m\n", e->M_e, 1.0);
+    fprintf(f, "  %-30s", "drawbar power P_drawbar");
+    num(f, "%.2f kW\n", e->P_drawbar, 1e-3);
+    fprintf(f, "  %-30s", "engine power P_engine");
+    num(f, "%.2f kW\n", e->P_engine, 1e-3);
+}
 
+void cli_point_text(FILE *f, const drawbar_point *p,
+                    const drawbar_engine_point *e,
+                    const cli_point_context *ctx)
+{
+    point_head(f, p, ctx);
+    point_axles(f, p);
+    point_efficiencies(f, p);
+    if (e)
+        point_engine(f, e);
     if (p->windup) {
         fputs("\n  note: wind-up: the front axle slips (s_f > 0) while the rear"
               " axle skids\n        (s_r < 0): power circulates between the"
