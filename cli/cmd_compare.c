@@ -148,29 +148,29 @@ int cli_compare_curves(drawbar_solver *solver, const drawbar_tractor *t,
                        const int *models, int nmodels, int npoints,
                        double F_max, cli_compare_run *runs, int *failed)
 {
+    drawbar_point *pts[DRAWBAR_WHEEL_NMODELS] = {NULL};
+    drawbar_curve_info info[DRAWBAR_WHEEL_NMODELS];
     *failed = -1;
-    for (int i = 0; i < nmodels; i++)
-        runs[i].pts = NULL;
+    if (nmodels > DRAWBAR_WHEEL_NMODELS)
+        return DRAWBAR_EINVAL;
     for (int i = 0; i < nmodels; i++) {
-        cli_compare_run *r = &runs[i];
-        memset(r, 0, sizeof *r);
-        r->model = models[i];
-        r->pts = calloc((size_t)npoints, sizeof *r->pts);
-        if (!r->pts) {
+        memset(&runs[i], 0, sizeof runs[i]);
+        runs[i].model = models[i];
+        pts[i] = runs[i].pts = calloc((size_t)npoints, sizeof *runs[i].pts);
+        if (!pts[i]) {
             cli_compare_free(runs, i);
             *failed = i;
             return DRAWBAR_ENOMEM;
         }
-        drawbar_tractor tm = *t;
-        tm.wheel_model = models[i];
-        int rc = drawbar_curve(solver, &tm, sf, sr, npoints, F_max, r->pts,
-                               &r->info);
-        if (rc != DRAWBAR_OK) {
-            cli_compare_free(runs, i + 1);
-            *failed = i;
-            return rc;
-        }
     }
+    int rc = drawbar_curves_by_model(solver, t, sf, sr, models, nmodels,
+                                     npoints, F_max, pts, info, failed);
+    if (rc != DRAWBAR_OK) {
+        cli_compare_free(runs, nmodels);
+        return rc;
+    }
+    for (int i = 0; i < nmodels; i++)
+        runs[i].info = info[i];
     return DRAWBAR_OK;
 }
 

@@ -1952,6 +1952,23 @@ DRAWBAR_API int drawbar_wheel_sweep(drawbar_solver *solver, double r, double b,
                                     const double *slips, size_t n, double V,
                                     drawbar_wheel *out, size_t *failed);
 
+/*
+ * The efficiency curve of *t (drawbar_curve: npoints points, up to F_max
+ * N, or to the traction limit when F_max <= 0) with each wheel model
+ * models[i] (enum drawbar_wheel_model) in place of t->wheel_model, into
+ * pts[i][0..npoints-1] and info[i], in order.  Returns DRAWBAR_OK with
+ * *failed = -1, or the first failing model's status with *failed = its
+ * index (e.g. DRAWBAR_ENOEQUIL: F_max above that model's traction limit).
+ */
+DRAWBAR_API int drawbar_curves_by_model(drawbar_solver *solver,
+                                        const drawbar_tractor *t,
+                                        const drawbar_soil *soil_front,
+                                        const drawbar_soil *soil_rear,
+                                        const int *models, int nmodels,
+                                        int npoints, double F_max,
+                                        drawbar_point *const *pts,
+                                        drawbar_curve_info *info, int *failed);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,7 +1,8 @@
 /*
  * axle_load.c -- the static load of one wheel of an axle, from the weight
  * and the static mass distribution K_M (share of the weight on the rear
- * axle, MODEL.md section 2), and which wheel models the soils allow.
+ * axle, MODEL.md section 2), which wheel models the soils allow, and
+ * one tractor's efficiency curve with each of several wheel models.
  */
 #include "internal.h"
 
@@ -15,4 +16,29 @@ int drawbar_wheel_model_usable(int model, const drawbar_soil *soil_front,
 {
     return model == DRAWBAR_WHEEL_WONG_REECE
            || (soil_front->CI > 0.0 && soil_rear->CI > 0.0);
+}
+
+int drawbar_curves_by_model(drawbar_solver *solver, const drawbar_tractor *t,
+                            const drawbar_soil *soil_front,
+                            const drawbar_soil *soil_rear, const int *models,
+                            int nmodels, int npoints, double F_max,
+                            drawbar_point *const *pts, drawbar_curve_info *info,
+                            int *failed)
+{
+    if (!failed)
+        return DRAWBAR_EINVAL;
+    *failed = -1;
+    if (!solver || !t || !models || !pts || !info || nmodels < 0)
+        return DRAWBAR_EINVAL;
+    for (int i = 0; i < nmodels; i++) {
+        drawbar_tractor tm = *t;
+        tm.wheel_model = models[i];
+        int rc = drawbar_curve(solver, &tm, soil_front, soil_rear, npoints,
+                               F_max, pts[i], &info[i]);
+        if (rc != DRAWBAR_OK) {
+            *failed = i;
+            return rc;
+        }
+    }
+    return DRAWBAR_OK;
 }

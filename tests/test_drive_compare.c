@@ -111,12 +111,50 @@ static void test_wheel_model_usable(void **state)
     }
 }
 
+/* One curve per wheel model, each to its own traction limit; a pull above
+ * one model's limit names that model. */
+static void test_curves_by_model(void **state)
+{
+    (void)state;
+    drawbar_tractor t;
+    drawbar_soil s;
+    assert_int_equal(drawbar_tractor_preset_get("standard", &t), DRAWBAR_OK);
+    assert_int_equal(drawbar_soil_preset_get("lete-sand", &s), DRAWBAR_OK);
+    s.CI = 800e3;
+    drawbar_solver *ws = drawbar_solver_alloc(NULL);
+    assert_non_null(ws);
+    enum { N = 9 };
+    drawbar_point a[N], b[N];
+    drawbar_point *pts[2] = {a, b};
+    drawbar_curve_info info[2];
+    const int models[2] = {DRAWBAR_WHEEL_WONG_REECE, DRAWBAR_WHEEL_BRIXIUS};
+    int failed = 7;
+    assert_int_equal(drawbar_curves_by_model(ws, &t, &s, &s, models, 2, N, 0.0, pts,
+                                             info, &failed), DRAWBAR_OK);
+    assert_int_equal(failed, -1);
+    assert_int_equal(t.wheel_model, DRAWBAR_WHEEL_WONG_REECE); /* t is not changed */
+    for (int m = 0; m < 2; m++) {
+        assert_close(pts[m][N - 1].F_DP, info[m].traction_limit, 1e-6 * t.W);
+        assert_close(pts[m][0].F_DP, 0.0, 1e-6 * t.W);
+        assert_true(info[m].sweet.eta_T > 0.0 && info[m].sweet.eta_T < 1.0);
+    }
+    /* the models are really different */
+    assert_true(fabs(info[0].traction_limit - info[1].traction_limit) > 1e-3 * t.W);
+    double F = 0.5 * (info[0].traction_limit + info[1].traction_limit);
+    int lower = info[0].traction_limit < info[1].traction_limit ? 0 : 1;
+    assert_int_equal(drawbar_curves_by_model(ws, &t, &s, &s, models, 2, N, F, pts,
+                                             info, &failed), DRAWBAR_ENOEQUIL);
+    assert_int_equal(failed, lower);
+    drawbar_solver_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_drive_compare),
         cmocka_unit_test(test_static_wheel_load),
         cmocka_unit_test(test_wheel_model_usable),
+        cmocka_unit_test(test_curves_by_model),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
