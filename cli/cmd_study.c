@@ -103,6 +103,58 @@ static const drawbar_param *tractor_param(const char *name)
     return NULL;
 }
 
+/* "MIN:MAX" or "MIN:MAX:N" (range, text of the value) of parameter buf
+ * with dimension dim into *sp.  Returns 0 or -1 with err. */
+static int parse_range(char *range, const char *value, const char *buf,
+                       const char *dim, drawbar_study_param *sp, char *err,
+                       size_t errlen)
+{
+    char *parts[4] = {NULL, NULL, NULL, NULL};
+    int np = 0;
+    char *s = range;
+    while (np < 4) {
+        parts[np++] = s;
+        char *c = strchr(s, ':');
+        if (!c)
+            break;
+        *c = '\0';
+        s = c + 1;
+    }
+    if (np < 2 || np > 3) {
+        snprintf(err, errlen, "%s: '%s' is not MIN:MAX or MIN:MAX:N", buf,
+                 value);
+        return -1;
+    }
+    char qerr[256];
+    if (cli_parse_quantity(parts[0], dim, &sp->min, qerr, sizeof qerr)
+        != 0) {
+        snprintf(err, errlen, "%s: minimum: %s", buf, qerr);
+        return -1;
+    }
+    if (cli_parse_quantity(parts[1], dim, &sp->max, qerr, sizeof qerr)
+        != 0) {
+        snprintf(err, errlen, "%s: maximum: %s", buf, qerr);
+        return -1;
+    }
+    if (np == 3) {
+        char *end;
+        errno = 0;
+        long n = strtol(parts[2], &end, 10);
+        if (end == parts[2] || *end != '\0' || errno || n < 2
+            || n > DRAWBAR_STUDY_MAX_LEVELS) {
+            snprintf(err, errlen, "%s: levels '%s' is not an integer from 2 to "
+                     "%d", buf, parts[2], DRAWBAR_STUDY_MAX_LEVELS);
+            return -1;
+        }
+        sp->levels = (int)n;
+    }
+    if (!(sp->max > sp->min)) {
+        snprintf(err, errlen, "%s: the maximum must be above the minimum", buf);
+        return -1;
+    }
+    return 0;
+}
+
 /* Parse one --vary value into *sp.  Returns 0 or -1 with err. */
 static int parse_vary(const char *text, long levels, drawbar_study_param *sp,
                       char *err, size_t errlen)
@@ -136,51 +188,10 @@ static int parse_vary(const char *text, long levels, drawbar_study_param *sp,
                  "B, K_W, L, h have default ranges)", buf, buf);
         return -1;
     }
-    char *parts[4] = {NULL, NULL, NULL, NULL};
-    int np = 0;
-    char *s = eq + 1;
-    while (np < 4) {
-        parts[np++] = s;
-        char *c = strchr(s, ':');
-        if (!c)
-            break;
-        *c = '\0';
-        s = c + 1;
-    }
-    if (np < 2 || np > 3) {
-        snprintf(err, errlen, "%s: '%s' is not MIN:MAX or MIN:MAX:N", buf,
-                 text + (eq - buf) + 1);
-        return -1;
-    }
-    char qerr[256];
-    if (cli_parse_quantity(parts[0], p->dimension, &sp->min, qerr, sizeof qerr)
-        != 0) {
-        snprintf(err, errlen, "%s: minimum: %s", buf, qerr);
-        return -1;
-    }
-    if (cli_parse_quantity(parts[1], p->dimension, &sp->max, qerr, sizeof qerr)
-        != 0) {
-        snprintf(err, errlen, "%s: maximum: %s", buf, qerr);
-        return -1;
-    }
-    if (np == 3) {
-        char *end;
-        errno = 0;
-        long n = strtol(parts[2], &end, 10);
-        if (end == parts[2] || *end != '\0' || errno || n < 2
-            || n > DRAWBAR_STUDY_MAX_LEVELS) {
-            snprintf(err, errlen, "%s: levels '%s' is not an integer from 2 to "
-                     "%d", buf, parts[2], DRAWBAR_STUDY_MAX_LEVELS);
-            return -1;
-        }
-        sp->levels = (int)n;
-    }
-    if (!(sp->max > sp->min)) {
-        snprintf(err, errlen, "%s: the maximum must be above the minimum", buf);
-        return -1;
-    }
-    return 0;
+    return parse_range(eq + 1, text + (eq - buf) + 1, buf, p->dimension, sp,
+                       err, errlen);
 }
+
 
 /* ---- progress bar ------------------------------------------------------- */
 
