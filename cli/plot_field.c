@@ -78,6 +78,19 @@ static int finish(cli_outfile *o, char *err, size_t errlen)
     return cli_plot_end(o, err, errlen);
 }
 
+/* The frame, the axis labels and the title (at ty character heights
+ * above the box, enlarged) of a one-panel figure. */
+static void axis_titles(const char *xlabel, const char *ylabel,
+                        const char *title, double ty)
+{
+    frame();
+    plcol0(C_FG);
+    plmtex("b", 3.0, 0.5, 0.5, xlabel);
+    plmtex("l", 3.2, 0.5, 0.5, ylabel);
+    plschr(0.0, 1.2);
+    plmtex("t", ty, 0.5, 0.5, title);
+}
+
 /* Two scratch arrays of n points and the figure begun: 0, or -1 with err
  * (nothing to free then). */
 static int begin_xy(const char *path, cli_outfile *o, size_t n, PLFLT **x,
@@ -189,12 +202,8 @@ int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
     double xhi = nice(vmax * 1.02), yhi = nice(limit_F * 1e-3 * 1.12);
     plvpor(0.09, 0.95, 0.10, 0.87);
     plwind(0.0, xhi, 0.0, yhi);
-    frame();
-    plcol0(C_FG);
-    plmtex("b", 3.0, 0.5, 0.5, "travel speed  v  [km/h]");
-    plmtex("l", 3.2, 0.5, 0.5, "drawbar pull  F#dDP#u  [kN]");
-    plschr(0.0, 1.2);
-    plmtex("t", 3.2, 0.5, 0.5, title);
+    axis_titles("travel speed  v  [km/h]", "drawbar pull  F#dDP#u  [kN]",
+                title, 3.2);
     plschr(0.0, 0.85);
     plmtex("t", 1.8, 0.5, 0.5,
            "full throttle, one curve per gear; traction limit in red"
@@ -237,12 +246,8 @@ int cli_plot_drive_compare(const char *path, const drawbar_point *a,
         plcol0(C_BAND);
         plfill(4, bx, by);
     }
-    frame();
-    plcol0(C_FG);
-    plmtex("b", 3.0, 0.5, 0.5, "pull over weight  F#dDP#u/W  [-]");
-    plmtex("l", 3.2, 0.5, 0.5, "power delivery efficiency  #gy#dT#u  [%]");
-    plschr(0.0, 1.2);
-    plmtex("t", 3.4, 0.5, 0.5, title);
+    axis_titles("pull over weight  F#dDP#u/W  [-]",
+                "power delivery efficiency  #gy#dT#u  [%]", title, 3.4);
     plschr(0.0, 1.0);
     const drawbar_point *cur[2] = {a, b};
     size_t cnt[2] = {na, nb};
