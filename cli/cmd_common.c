@@ -13,6 +13,8 @@
 #include <string.h>
 
 #include "drawbar_io.h"
+#include "output.h"
+#include "plot.h"
 #include "units.h"
 
 const char cli_setup_help[] =
@@ -297,10 +299,38 @@ void cli_no_equilibrium(const drawbar_tractor *t, double F,
     }
 }
 
+/* Take the current argument if it is one of opts: 1 taken, 0 not one of
+ * them, -1 a usage error (printed). */
+static int take_option(cli_args *a, const cli_opt *opts)
+{
+    const cli_opt *o = opts;
+    while (o->name && !cli_args_is(a, o->name))
+        o++;
+    if (!o->name)
+        return 0;
+    if (!o->value) {
+        if (cli_args_flag(a))
+            return -1;
+        *o->flag = 1;
+        return 1;
+    }
+    const char **slot = o->value;
+    if (o->count) {
+        if (*o->count >= o->max) {
+            cli_usage_error(a, o->full, o->max);
+            return -1;
+        }
+        slot = &o->value[(*o->count)++];
+    }
+    return (*slot = cli_args_value(a)) ? 1 : -1;
+}
+
 int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt *opts)
 {
     while (cli_args_next(a)) {
-        int r = cli_setup_option(s, a);
+        int r = s ? cli_setup_option(s, a) : 0;
+        if (r == 0)
+            r = take_option(a, opts);
         if (r < 0)
             return CLI_EXIT_USAGE;
         if (r > 0)
@@ -308,17 +338,50 @@ int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt 
         if (cli_args_is(a, "--help") || cli_args_is(a, "-h")) {
             if (cli_args_flag(a))
                 return CLI_EXIT_USAGE;
-            printf(usage, cli_setup_help);
+            if (s)
+                printf(usage, cli_setup_help);
+            else
+                fputs(usage, stdout);
             return cli_finish_stdout(CLI_EXIT_OK);
         }
-        const cli_opt *o = opts;
-        while (o->name && !cli_args_is(a, o->name))
-            o++;
-        if (!o->name)
-            return cli_args_unknown(a);
-        if (!(*o->value = cli_args_value(a)))
-            return CLI_EXIT_USAGE;
+        return cli_args_unknown(a);
     }
+    return -1;
+}
+
+void *cli_alloc_run(size_t size)
+{
+    void *p = calloc(1, size);
+    if (!p)
+        cli_error_msg("out of memory");
+    return p;
+}
+
+int cli_format_option(cli_args *a, const char *text, unsigned allowed,
+                      int *format)
+{
+    if (cli_parse_format(text, allowed, format) == 0)
+        return -1;
+    return cli_usage_error(a, "--format: '%s' is not one of text, csv%s", text,
+                           allowed & 4u ? ", json" : "");
+}
+
+int cli_plot_option(cli_args *a, const char *plot_arg)
+{
+    if (plot_arg && !cli_plot_device(plot_arg))
+        return cli_usage_error(a, "--plot: '%s': the file name must end in "
+                               ".svg, .png or .pdf", plot_arg);
+    return -1;
+}
+
+int cli_positive_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value)
+{
+    char err[512];
+    if (cli_parse_quantity(text, dimension, value, err, sizeof err) != 0)
+        return cli_usage_error(a, "%s: %s", name, err);
+    if (!(*value > 0))
+        return cli_usage_error(a, "%s: must be positive", name);
     return -1;
 }
 

@@ -71,8 +71,7 @@ static void model_list(char *buf, size_t len)
 /* 1 when model m can run on both soils (the cone-index models need CI). */
 static int model_usable(int m, const cli_setup *s)
 {
-    return m == DRAWBAR_WHEEL_WONG_REECE
-           || (s->soil_front.CI > 0.0 && s->soil_rear.CI > 0.0);
+    return drawbar_wheel_model_usable(m, &s->soil_front, &s->soil_rear);
 }
 
 /* The soil (name) that lacks CI, for messages. */
@@ -149,76 +148,79 @@ int cli_compare_curves(drawbar_solver *solver, const drawbar_tractor *t,
                        const int *models, int nmodels, int npoints,
                        double F_max, cli_compare_run *runs, int *failed)
 {
+    drawbar_point *pts[DRAWBAR_WHEEL_NMODELS] = {NULL};
+    drawbar_curve_info info[DRAWBAR_WHEEL_NMODELS];
     *failed = -1;
-    for (int i = 0; i < nmodels; i++)
-        runs[i].pts = NULL;
+    if (nmodels > DRAWBAR_WHEEL_NMODELS)
+        return DRAWBAR_EINVAL;
     for (int i = 0; i < nmodels; i++) {
-        cli_compare_run *r = &runs[i];
-        memset(r, 0, sizeof *r);
-        r->model = models[i];
-        r->pts = calloc((size_t)npoints, sizeof *r->pts);
-        if (!r->pts) {
+        memset(&runs[i], 0, sizeof runs[i]);
+        runs[i].model = models[i];
+        pts[i] = runs[i].pts = calloc((size_t)npoints, sizeof *runs[i].pts);
+        if (!pts[i]) {
             cli_compare_free(runs, i);
             *failed = i;
             return DRAWBAR_ENOMEM;
         }
-        drawbar_tractor tm = *t;
-        tm.wheel_model = models[i];
-        int rc = drawbar_curve(solver, &tm, sf, sr, npoints, F_max, r->pts,
-                               &r->info);
-        if (rc != DRAWBAR_OK) {
-            cli_compare_free(runs, i + 1);
-            *failed = i;
-            return rc;
-        }
     }
+    int rc = drawbar_curves_by_model(solver, t, sf, sr, models, nmodels,
+                                     npoints, F_max, pts, info, failed);
+    if (rc != DRAWBAR_OK) {
+        cli_compare_free(runs, nmodels);
+        return rc;
+    }
+    for (int i = 0; i < nmodels; i++)
+        runs[i].info = info[i];
     return DRAWBAR_OK;
 }
 
-/* The summary as text, CSV or JSON. */
-static void print_summary(FILE *f, int format, const compare_run *runs,
-                          int n, long npoints, double F_max,
-                          const cli_setup *s)
+/* The sweet-spot columns of one model: name, traction limit (N and per
+ * W), pull, F_DP/W, s_f, s_r, eta_T; with the separators of CSV (json 0)
+ * or JSON (json 1). */
+static void summary_values(FILE *f, int json, const compare_run *r,
+                           const drawbar_tractor *t)
 {
-    const drawbar_tractor *t = &s->tractor;
-    if (format == CLI_FORMAT_CSV) {
-        fprintf(f, "model,traction_limit,traction_limit_over_W,F_DP_sweet,"
-                   "F_DP_over_W_sweet,s_f,s_r,eta_T,eta_S,eta_M\n");
-        for (int i = 0; i < n; i++) {
-            const drawbar_point *sw = &runs[i].info.sweet;
-            fprintf(f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
-                    drawbar_wheel_model_name(runs[i].model),
-                    runs[i].info.traction_limit,
-                    runs[i].info.traction_limit / t->W, sw->F_DP,
-                    sw->F_DP_over_W, sw->s_f, sw->s_r, sw->eta_T);
-            if (sw->K_P_defined)
-                fprintf(f, "%.10g", sw->eta_S);
-            fprintf(f, ",%.10g\n", sw->eta_M);
-        }
-        return;
+    const drawbar_point *sw = &r->info.sweet;
+    fprintf(f, json ? "  {\"model\": \"%s\", \"traction_limit\": %.10g, "
+                      "\"traction_limit_over_W\": %.10g, \"F_DP_sweet\": "
+                      "%.10g, \"F_DP_over_W_sweet\": %.10g, \"s_f\": %.10g, "
+                      "\"s_r\": %.10g, \"eta_T\": %.10g, \"eta_S\": "
+                    : "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,",
+            drawbar_wheel_model_name(r->model), r->info.traction_limit,
+            r->info.traction_limit / t->W, sw->F_DP, sw->F_DP_over_W, sw->s_f,
+            sw->s_r, sw->eta_T);
+    if (sw->K_P_defined)
+        fprintf(f, "%.10g", sw->eta_S);
+    else if (json)
+        fprintf(f, "null");
+}
+
+static void summary_csv(FILE *f, const compare_run *runs, int n,
+                        const drawbar_tractor *t)
+{
+    fprintf(f, "model,traction_limit,traction_limit_over_W,F_DP_sweet,"
+               "F_DP_over_W_sweet,s_f,s_r,eta_T,eta_S,eta_M\n");
+    for (int i = 0; i < n; i++) {
+        summary_values(f, 0, &runs[i], t);
+        fprintf(f, ",%.10g\n", runs[i].info.sweet.eta_M);
     }
-    if (format == CLI_FORMAT_JSON) {
-        fprintf(f, "[\n");
-        for (int i = 0; i < n; i++) {
-            const drawbar_point *sw = &runs[i].info.sweet;
-            fprintf(f, "  {\"model\": \"%s\", \"traction_limit\": %.10g, "
-                       "\"traction_limit_over_W\": %.10g, \"F_DP_sweet\": "
-                       "%.10g, \"F_DP_over_W_sweet\": %.10g, \"s_f\": %.10g, "
-                       "\"s_r\": %.10g, \"eta_T\": %.10g, \"eta_S\": ",
-                    drawbar_wheel_model_name(runs[i].model),
-                    runs[i].info.traction_limit,
-                    runs[i].info.traction_limit / t->W, sw->F_DP,
-                    sw->F_DP_over_W, sw->s_f, sw->s_r, sw->eta_T);
-            if (sw->K_P_defined)
-                fprintf(f, "%.10g", sw->eta_S);
-            else
-                fprintf(f, "null");
-            fprintf(f, ", \"eta_M\": %.10g}%s\n", sw->eta_M,
-                    i + 1 < n ? "," : "");
-        }
-        fprintf(f, "]\n");
-        return;
+}
+
+static void summary_json(FILE *f, const compare_run *runs, int n,
+                         const drawbar_tractor *t)
+{
+    fprintf(f, "[\n");
+    for (int i = 0; i < n; i++) {
+        summary_values(f, 1, &runs[i], t);
+        fprintf(f, ", \"eta_M\": %.10g}%s\n", runs[i].info.sweet.eta_M,
+                i + 1 < n ? "," : "");
     }
+    fprintf(f, "]\n");
+}
+
+static void summary_head(FILE *f, long npoints, double F_max,
+                         const cli_setup *s)
+{
     if (strcmp(s->soil_front_name, s->soil_rear_name) == 0)
         fprintf(f, "Tyre models compared: tractor %s on %s\n", s->tractor_arg,
                 s->soil_front_name);
@@ -239,6 +241,42 @@ static void print_summary(FILE *f, int format, const compare_run *runs,
             "s_r");
     fprintf(f, "  %-12s %8s %8s  %8s %8s  %8s %8s %8s %8s %8s\n", "", "", "",
             "", "", "%", "%", "%", "%", "%");
+}
+
+/* The spread of the peak eta_T over the models. */
+static void summary_spread(FILE *f, const compare_run *runs, int n)
+{
+    int lo = 0, hi = 0;
+    for (int i = 1; i < n; i++) {
+        if (runs[i].info.sweet.eta_T < runs[lo].info.sweet.eta_T)
+            lo = i;
+        if (runs[i].info.sweet.eta_T > runs[hi].info.sweet.eta_T)
+            hi = i;
+    }
+    fprintf(f, "\n  peak eta_T from %.2f %% (%s) to %.2f %% (%s): the "
+               "models differ by %.2f points\n",
+            100.0 * runs[lo].info.sweet.eta_T,
+            drawbar_wheel_model_name(runs[lo].model),
+            100.0 * runs[hi].info.sweet.eta_T,
+            drawbar_wheel_model_name(runs[hi].model),
+            100.0 * (runs[hi].info.sweet.eta_T - runs[lo].info.sweet.eta_T));
+}
+
+/* The summary as text, CSV or JSON. */
+static void print_summary(FILE *f, int format, const compare_run *runs,
+                          int n, long npoints, double F_max,
+                          const cli_setup *s)
+{
+    const drawbar_tractor *t = &s->tractor;
+    if (format == CLI_FORMAT_CSV) {
+        summary_csv(f, runs, n, t);
+        return;
+    }
+    if (format == CLI_FORMAT_JSON) {
+        summary_json(f, runs, n, t);
+        return;
+    }
+    summary_head(f, npoints, F_max, s);
     for (int i = 0; i < n; i++) {
         const drawbar_curve_info *in = &runs[i].info;
         const drawbar_point *sw = &in->sweet;
@@ -253,203 +291,214 @@ static void print_summary(FILE *f, int format, const compare_run *runs,
         fprintf(f, " %8.2f %8.2f %8.2f\n", 100.0 * sw->eta_M,
                 100.0 * sw->s_f, 100.0 * sw->s_r);
     }
-    if (n > 1) {
-        int lo = 0, hi = 0;
-        for (int i = 1; i < n; i++) {
-            if (runs[i].info.sweet.eta_T < runs[lo].info.sweet.eta_T)
-                lo = i;
-            if (runs[i].info.sweet.eta_T > runs[hi].info.sweet.eta_T)
-                hi = i;
-        }
-        fprintf(f, "\n  peak eta_T from %.2f %% (%s) to %.2f %% (%s): the "
-                   "models differ by %.2f points\n",
-                100.0 * runs[lo].info.sweet.eta_T,
-                drawbar_wheel_model_name(runs[lo].model),
-                100.0 * runs[hi].info.sweet.eta_T,
-                drawbar_wheel_model_name(runs[hi].model),
-                100.0 * (runs[hi].info.sweet.eta_T
-                         - runs[lo].info.sweet.eta_T));
-    }
+    if (n > 1)
+        summary_spread(f, runs, n);
 }
 
-int cmd_compare(int argc, char **argv)
-{
+typedef struct {
     cli_args a;
     cli_setup setup;
-    const char *models_arg = NULL, *points_arg = NULL, *max_arg = NULL;
-    const char *max_arg2 = NULL, *output_arg = NULL, *plot_arg = NULL;
-    const char *format_arg = NULL;
-    cli_args_init(&a, argc, argv, "drawbar compare");
-    cli_setup_init(&setup);
+    const char *models_arg, *points_arg, *max_arg, *max_arg2, *output_arg;
+    const char *plot_arg, *format_arg;
+    int models[DRAWBAR_WHEEL_NMODELS];
+    int nmodels, format;
+    long npoints;
+    double F_max;
+    compare_run runs[DRAWBAR_WHEEL_NMODELS];
+} compare_cmd;
 
+static int parse_compare_args(compare_cmd *C)
+{
+    cli_args *a = &C->a;
     const cli_opt opts[] = {
-        {"--models", &models_arg},
-        {"--points", &points_arg},
-        {"--pull-max", &max_arg},
-        {"--max-pull", &max_arg2},
-        {"--output", &output_arg},
-        {"--plot", &plot_arg},
-        {"--format", &format_arg},
-        {NULL, NULL},
+        CLI_VALUE("--models", &C->models_arg),
+        CLI_VALUE("--points", &C->points_arg),
+        CLI_VALUE("--pull-max", &C->max_arg),
+        CLI_VALUE("--max-pull", &C->max_arg2),
+        CLI_VALUE("--output", &C->output_arg),
+        CLI_VALUE("--plot", &C->plot_arg),
+        CLI_VALUE("--format", &C->format_arg),
+        CLI_END,
     };
-    int pr = cli_setup_parse(&a, &setup, compare_usage, opts);
+    int pr = cli_setup_parse(a, &C->setup, compare_usage, opts);
     if (pr >= 0)
         return pr;
-    if (setup.wheel_model_arg)
-        return cli_usage_error(&a, "--wheel-model does not apply: give the "
+    if (C->setup.wheel_model_arg)
+        return cli_usage_error(a, "--wheel-model does not apply: give the "
                                "models to compare with --models, e.g. "
                                "--models wong-reece,brixius");
-    if (max_arg && max_arg2)
-        return cli_usage_error(&a, "--pull-max and --max-pull are the same "
+    if (C->max_arg && C->max_arg2)
+        return cli_usage_error(a, "--pull-max and --max-pull are the same "
                                "option: give one");
-    if (!max_arg)
-        max_arg = max_arg2;
-
-    int models[DRAWBAR_WHEEL_NMODELS];
-    int nmodels = 0;
-    if (models_arg) {
-        nmodels = parse_models(&a, models_arg, models);
-        if (nmodels < 0)
-            return CLI_EXIT_USAGE;
-    }
-    long npoints;
-    int format = CLI_FORMAT_TEXT;
-    if (format_arg && cli_parse_format(format_arg, 7u, &format) != 0)
-        return cli_usage_error(&a, "--format: '%s' is not one of text, csv, "
-                               "json", format_arg);
-    if ((pr = cli_points_option(&a, points_arg, &npoints)) >= 0)
+    if (!C->max_arg)
+        C->max_arg = C->max_arg2;
+    if (C->models_arg
+        && (C->nmodels = parse_models(a, C->models_arg, C->models)) < 0)
+        return CLI_EXIT_USAGE;
+    C->format = CLI_FORMAT_TEXT;
+    if (C->format_arg
+        && (pr = cli_format_option(a, C->format_arg, 7u, &C->format)) >= 0)
         return pr;
-    if (plot_arg && !cli_plot_device(plot_arg))
-        return cli_usage_error(&a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", plot_arg);
+    if ((pr = cli_points_option(a, C->points_arg, &C->npoints)) >= 0)
+        return pr;
+    if ((pr = cli_plot_option(a, C->plot_arg)) >= 0)
+        return pr;
+    return -1;
+}
 
-    /* The tractor file's wheel_model is replaced by each model in turn;
-     * loading as Wong-Reece keeps cli_setup_load's cone-index check (for
-     * the file's model) out of the way: the models are checked below. */
-    setup.wheel_model_arg = "wong-reece";
-    int status = cli_setup_load(&setup);
-    if (status != CLI_EXIT_OK)
-        return status;
-
-    char list[160];
-    model_list(list, sizeof list);
-    if (nmodels == 0) {
+/* The models to compare: those given (each must suit the soils), or every
+ * model the soils allow. */
+static int select_models(compare_cmd *C)
+{
+    const cli_setup *s = &C->setup;
+    if (C->nmodels == 0) {
         for (int m = 0; m < DRAWBAR_WHEEL_NMODELS; m++)
-            if (model_usable(m, &setup))
-                models[nmodels++] = m;
-        if (nmodels < DRAWBAR_WHEEL_NMODELS)
+            if (model_usable(m, s))
+                C->models[C->nmodels++] = m;
+        if (C->nmodels < DRAWBAR_WHEEL_NMODELS)
             fprintf(stderr, "drawbar compare: note: soil %s has no cone index "
                     "CI: the cone-index models (brixius, wismer-luth, zoz, "
                     "schreiber) are left out; add CI to the soil file or "
-                    "--set CI=800kPa\n", soil_without_ci(&setup));
-    } else {
-        for (int i = 0; i < nmodels; i++) {
-            if (!model_usable(models[i], &setup)) {
-                cli_error_msg("compare: --models: %s: the %s tyre model needs "
-                              "the soil's cone index CI, which soil %s does "
-                              "not give: add CI to the soil file or --set "
-                              "CI=800kPa, or leave %s out (the Wong-Reece "
-                              "wheel needs no CI)",
-                              drawbar_wheel_model_name(models[i]),
-                              drawbar_wheel_model_name(models[i]),
-                              soil_without_ci(&setup),
-                              drawbar_wheel_model_name(models[i]));
-                return CLI_EXIT_USAGE;
-            }
-        }
+                    "--set CI=800kPa\n", soil_without_ci(s));
+        return -1;
     }
+    for (int i = 0; i < C->nmodels; i++) {
+        if (model_usable(C->models[i], s))
+            continue;
+        const char *name = drawbar_wheel_model_name(C->models[i]);
+        cli_error_msg("compare: --models: %s: the %s tyre model needs the "
+                      "soil's cone index CI, which soil %s does not give: add "
+                      "CI to the soil file or --set CI=800kPa, or leave %s out "
+                      "(the Wong-Reece wheel needs no CI)", name, name,
+                      soil_without_ci(s), name);
+        return CLI_EXIT_USAGE;
+    }
+    return -1;
+}
 
-    char err[512];
-    double F_max;
-    if ((pr = cli_max_pull_option(&a, "--pull-max", max_arg, setup.tractor.W,
-                                  &F_max)) >= 0)
-        return pr;
+/* A model's curve failed with rc: the message and the exit status. */
+static int model_failed(compare_cmd *C, drawbar_solver *solver, int failed,
+                        int rc)
+{
+    const char *name = drawbar_wheel_model_name(C->models[failed]);
+    char what[96];
+    snprintf(what, sizeof what, "compare: model %s", name);
+    if (rc != DRAWBAR_ENOEQUIL || !(C->F_max > 0))
+        return cli_status_exit_e(rc, what, drawbar_solver_error(solver));
+    drawbar_error serr = *drawbar_solver_error(solver);
+    drawbar_tractor tm = C->setup.tractor;
+    tm.wheel_model = C->models[failed];
+    drawbar_point lim;
+    if (drawbar_traction_limit(solver, &tm, &C->setup.soil_front,
+                               &C->setup.soil_rear, &lim) != DRAWBAR_OK)
+        return cli_status_exit_e(rc, what, &serr);
+    cli_error_msg("compare: model %s: no equilibrium: %.2f kN is above its "
+                  "traction limit of %.2f kN (F_DP/W = %.3f): lower --pull-max "
+                  "or leave %s out", name, C->F_max * 1e-3, lim.F_DP * 1e-3,
+                  lim.F_DP_over_W, name);
+    return CLI_EXIT_NOEQUIL;
+}
 
+/* Every model first: any failure ends the command before anything is
+ * written. */
+static int solve_models(compare_cmd *C)
+{
     drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    compare_run runs[DRAWBAR_WHEEL_NMODELS];
-    memset(runs, 0, sizeof runs);
-    int nruns = nmodels;
     if (!solver) {
         cli_error_msg("out of memory");
         return CLI_EXIT_INTERNAL;
     }
-    /* Every model first: any failure ends the command before anything is
-     * written. */
-    int failed;
-    int rc = cli_compare_curves(solver, &setup.tractor, &setup.soil_front,
-                                &setup.soil_rear, models, nmodels,
-                                (int)npoints, F_max, runs, &failed);
+    int failed, status = -1;
+    int rc = cli_compare_curves(solver, &C->setup.tractor, &C->setup.soil_front,
+                                &C->setup.soil_rear, C->models, C->nmodels,
+                                (int)C->npoints, C->F_max, C->runs, &failed);
     if (rc == DRAWBAR_ENOMEM) {
-        drawbar_solver_free(solver);
         cli_error_msg("out of memory");
-        return CLI_EXIT_INTERNAL;
-    }
-    if (rc != DRAWBAR_OK) {
-        const char *name = drawbar_wheel_model_name(models[failed]);
-        char what[96];
-        snprintf(what, sizeof what, "compare: model %s", name);
-        if (rc == DRAWBAR_ENOEQUIL && F_max > 0) {
-            drawbar_tractor tm = setup.tractor;
-            tm.wheel_model = models[failed];
-            drawbar_point lim;
-            int rl = drawbar_traction_limit(solver, &tm, &setup.soil_front,
-                                            &setup.soil_rear, &lim);
-            drawbar_solver_free(solver);
-            if (rl != DRAWBAR_OK)
-                return cli_status_exit(rc, what);
-            cli_error_msg("compare: model %s: no equilibrium: %.2f kN is "
-                          "above its traction limit of %.2f kN (F_DP/W = "
-                          "%.3f): lower --pull-max or leave %s out", name,
-                          F_max * 1e-3, lim.F_DP * 1e-3, lim.F_DP_over_W,
-                          name);
-            return CLI_EXIT_NOEQUIL;
-        }
-        drawbar_error serr = *drawbar_solver_error(solver);
-        drawbar_solver_free(solver);
-        return cli_status_exit_e(rc, what, &serr);
+        status = CLI_EXIT_INTERNAL;
+    } else if (rc != DRAWBAR_OK) {
+        status = model_failed(C, solver, failed, rc);
     }
     drawbar_solver_free(solver);
+    return status;
+}
 
-    status = CLI_EXIT_OK;
+static void write_compare_csv(FILE *f, const compare_cmd *C)
+{
+    fputs("model,", f);
+    cli_point_csv_header(f, 0);
+    for (int j = 0; j < C->nmodels; j++) {
+        for (long i = 0; i < C->npoints; i++) {
+            fprintf(f, "%s,", drawbar_wheel_model_name(C->runs[j].model));
+            cli_point_csv_row(f, &C->runs[j].pts[i], NULL);
+        }
+    }
+}
+
+static int plot_models(const compare_cmd *C)
+{
+    cli_compare_series series[DRAWBAR_WHEEL_NMODELS];
+    for (int j = 0; j < C->nmodels; j++) {
+        series[j].name = drawbar_wheel_model_name(C->runs[j].model);
+        series[j].pts = C->runs[j].pts;
+        series[j].n = (size_t)C->npoints;
+        series[j].info = &C->runs[j].info;
+    }
+    char title[512], err[512];
+    cli_setup_title(&C->setup, "tyre models: ", title, sizeof title);
+    fflush(stdout);
+    if (cli_plot_compare(C->plot_arg, series, (size_t)C->nmodels, title, err,
+                         sizeof err) != 0) {
+        cli_error_msg("%s", err);
+        return CLI_EXIT_WRITE;
+    }
+    return CLI_EXIT_OK;
+}
+
+static int output_compare(compare_cmd *C)
+{
+    char err[512];
     cli_outfile o;
-    if (output_arg) {
-        if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, err,
+    if (C->output_arg) {
+        if (cli_outfile_open(&o, C->output_arg, CLI_OUTFILE_STREAM, err,
                              sizeof err) != 0) {
             cli_error_msg("%s", err);
-            free_runs(runs, nruns);
             return CLI_EXIT_WRITE;
         }
-        fputs("model,", o.f);
-        cli_point_csv_header(o.f, 0);
-        for (int j = 0; j < nruns; j++) {
-            for (long i = 0; i < npoints; i++) {
-                fprintf(o.f, "%s,", drawbar_wheel_model_name(runs[j].model));
-                cli_point_csv_row(o.f, &runs[j].pts[i], NULL);
-            }
-        }
+        write_compare_csv(o.f, C);
     }
-    if (!(output_arg && strcmp(output_arg, "-") == 0))
-        print_summary(stdout, format, runs, nruns, npoints, F_max, &setup);
-
-    if (plot_arg) {
-        cli_compare_series series[DRAWBAR_WHEEL_NMODELS];
-        for (int j = 0; j < nruns; j++) {
-            series[j].name = drawbar_wheel_model_name(runs[j].model);
-            series[j].pts = runs[j].pts;
-            series[j].n = (size_t)npoints;
-            series[j].info = &runs[j].info;
-        }
-        char title[512];
-        cli_setup_title(&setup, "tyre models: ", title, sizeof title);
-        fflush(stdout);
-        if (cli_plot_compare(plot_arg, series, (size_t)nruns, title, err,
-                             sizeof err) != 0) {
-            cli_error_msg("%s", err);
-            status = CLI_EXIT_WRITE;
-        }
-    }
-    if (output_arg)
+    if (!(C->output_arg && strcmp(C->output_arg, "-") == 0))
+        print_summary(stdout, C->format, C->runs, C->nmodels, C->npoints,
+                      C->F_max, &C->setup);
+    int status = C->plot_arg ? plot_models(C) : CLI_EXIT_OK;
+    if (C->output_arg)
         status = cli_output_finish(&o, status);
-    free_runs(runs, nruns);
     return cli_finish_stdout(status);
+}
+
+int cmd_compare(int argc, char **argv)
+{
+    compare_cmd *C = cli_alloc_run(sizeof *C);
+    if (!C)
+        return CLI_EXIT_INTERNAL;
+    cli_args_init(&C->a, argc, argv, "drawbar compare");
+    cli_setup_init(&C->setup);
+    int status = parse_compare_args(C);
+    /* The tractor file's wheel_model is replaced by each model in turn;
+     * loading as Wong-Reece keeps cli_setup_load's cone-index check (for
+     * the file's model) out of the way: the models are checked below. */
+    if (status < 0) {
+        C->setup.wheel_model_arg = "wong-reece";
+        if ((status = cli_setup_load(&C->setup)) == CLI_EXIT_OK)
+            status = select_models(C);
+    }
+    if (status < 0)
+        status = cli_max_pull_option(&C->a, "--pull-max", C->max_arg,
+                                     C->setup.tractor.W, &C->F_max);
+    if (status < 0)
+        status = solve_models(C);
+    if (status < 0)
+        status = output_compare(C);
+    free_runs(C->runs, C->nmodels);
+    free(C);
+    return status;
 }

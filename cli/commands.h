@@ -94,18 +94,33 @@ int cli_setup_load(cli_setup *s);
  * curve. */
 extern const char cli_setup_help[];
 
-/* One value option of a subcommand: "--pull" and where its value goes. */
+/* One option of a subcommand, e.g. "--pull", and where it goes: a value
+ * option sets *value; a flag (value NULL) sets *flag = 1; a repeatable
+ * option (count not NULL) sets value[(*count)++], at most max times (then
+ * "CMD: " full, a printf format with one %d for max, is the message).
+ * Write them with the CLI_* macros below. */
 typedef struct {
     const char *name;
     const char **value;
+    int *flag;
+    int *count;
+    int max;
+    const char *full;
 } cli_opt;
 
+#define CLI_VALUE(name, value) {(name), (value), NULL, NULL, 0, NULL}
+#define CLI_FLAG(name, flag) {(name), NULL, (flag), NULL, 0, NULL}
+#define CLI_LIST(name, array, count, max, full)                                \
+    {(name), (array), NULL, (count), (max), (full)}
+#define CLI_END {NULL, NULL, NULL, NULL, 0, NULL}
+
 /*
- * Parse a subcommand's arguments: the setup options above, --help / -h
- * (prints usage, a printf format whose one %s is cli_setup_help) and the
- * value options of opts (terminated by a NULL name), each as --opt VALUE or
- * --opt=VALUE.  Returns -1 when every argument was taken (go on), otherwise
- * the exit status the command should return at once.
+ * Parse a subcommand's arguments: the setup options above (none when s is
+ * NULL), --help / -h (prints usage: a printf format whose one %s is
+ * cli_setup_help, or plain text when s is NULL) and the options of opts
+ * (terminated by CLI_END), values as --opt VALUE or --opt=VALUE.  Returns
+ * -1 when every argument was taken (go on), otherwise the exit status the
+ * command should return at once.
  */
 int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt *opts);
 
@@ -138,6 +153,27 @@ void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
  * otherwise remove it, so that a failed command leaves no partial file.
  * Returns the status to exit with. */
 int cli_output_finish(cli_outfile *o, int status);
+
+/* A zeroed block of size bytes for a command's state, or NULL after
+ * printing "out of memory". */
+void *cli_alloc_run(size_t size);
+
+/* --format TEXT into *format (cli_parse_format with the allowed formats:
+ * 1 text, 2 csv, 4 json).  Returns -1 to go on, else the exit status (a
+ * usage message naming the allowed formats printed). */
+int cli_format_option(cli_args *a, const char *text, unsigned allowed,
+                      int *format);
+
+/* --plot FILE (may be NULL): its extension must name a PLplot device.
+ * Returns -1 to go on, else the exit status (a usage message printed). */
+int cli_plot_option(cli_args *a, const char *plot_arg);
+
+/* A positive quantity option `name` (e.g. "--speed") of the given
+ * dimension (cli_parse_quantity) into *value.  Returns -1 to go on, else
+ * the exit status (a usage message printed: "NAME: why" or "NAME: must
+ * be positive"). */
+int cli_positive_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value);
 
 /* The curve commands' --points (2..1e6; default 51 when points_arg is
  * NULL) into *npoints.  Returns -1 to go on, else the exit status (a usage

@@ -1734,6 +1734,339 @@ DRAWBAR_API void drawbar_cosine_summary_init(drawbar_cosine_summary *c);
 DRAWBAR_API void drawbar_ballast_result_init(drawbar_ballast_result *r);
 DRAWBAR_API void drawbar_tyre_pressure_result_init(drawbar_tyre_pressure_result *r);
 
+/* ------------------------------------------------------------------------ */
+/* Study analyses: what the design study derives from a sweep               */
+/* (MODEL.md section 7); nothing prints, results in caller-owned structs.   */
+/* ------------------------------------------------------------------------ */
+
+/* Index of the varied parameter called name in spec->params, or -1 when
+ * spec does not vary it. */
+DRAWBAR_API int drawbar_study_param_index(const drawbar_study_spec *spec,
+                                          const char *name);
+
+/* The thesis's range of a study parameter (the one drawbar_study_default
+ * gives it: K_M, B, K_W, L, h), SI units of the parameter, into *min <
+ * *max.  DRAWBAR_EUNKNOWN for a parameter without a default range,
+ * DRAWBAR_EINVAL for NULL arguments. */
+DRAWBAR_API int drawbar_study_default_range(const char *name, double *min,
+                                            double *max);
+
+/* levels (>= 2) values equally spaced from p->min to p->max, both included
+ * (drawbar_study_level with p->levels replaced by levels), SI, into
+ * v[0..levels-1].  DRAWBAR_EINVAL for levels < 2 or NULL arguments. */
+DRAWBAR_API int drawbar_study_linspace(const drawbar_study_param *p,
+                                       int levels, double *v);
+
+/* The data, masks and fits of the reduced regression model (3.1) over a
+ * study's configurations, for the three regressors A, B, C.  Arrays of
+ * length n owned by the struct: free with drawbar_study_regression_free. */
+typedef struct {
+    int k[3];          /* indices of A, B, C in the spec's params           */
+    size_t n;          /* configurations                                    */
+    double *x[3];      /* x[j][i]: regressor j of configuration i, SI       */
+    double *eta[3];    /* eta[e][i]: efficiency e (enum drawbar_efficiency)
+                          of configuration i, - (meaningless where unused)  */
+    int *use[3];       /* use[e][i] != 0: configuration i enters the fit of
+                          efficiency e: it is solved, and for eta_S its slip
+                          efficiency is defined (K_P_defined)               */
+    double *fit[3];    /* fit[e][i]: the fitted surface of e at i, -         */
+    double a[3][DRAWBAR_REGRESSION_TERMS]; /* coefficients a1..a9 of e     */
+    double R2[3];      /* coefficient of determination of e; NaN unfitted   */
+    int fitted;        /* 1 when all three fits succeeded                   */
+} drawbar_study_regression;
+
+/*
+ * Fill *reg from the result of drawbar_study_run with regressors k[0..2]
+ * (indices of varied parameters, as drawbar_study_param_index gives) and
+ * fit (3.1) to eta_T, eta_S, eta_M in this order (drawbar_regression_fit).
+ * Returns DRAWBAR_OK, DRAWBAR_ENOMEM (nothing kept), or the status of the
+ * first failing fit (DRAWBAR_EINVAL: the regressors do not vary enough);
+ * then the data and masks are kept and reg->fitted is 0.  Free *reg with
+ * drawbar_study_regression_free in every case.
+ */
+DRAWBAR_API int drawbar_study_regress(const drawbar_study_result *res,
+                                      const int k[3],
+                                      drawbar_study_regression *reg);
+
+/* Free the arrays of *reg and zero it; accepts NULL. */
+DRAWBAR_API void drawbar_study_regression_free(drawbar_study_regression *reg);
+
+/* The optimum of regressor A over a grid of C and B: the full model's
+ * maximiser of eta_T against (3.2).  Arrays owned by the struct: free with
+ * drawbar_study_optimum_free. */
+typedef struct {
+    size_t nc, nb;         /* levels of C and of B                         */
+    double *C, *B;         /* C[i] (nc values), B[j] (nb values), SI         */
+    double *x_model;       /* [i*nb + j]: maximiser of eta_T over A on the
+                              full model at C[i], B[j], SI; NaN on failure  */
+    double *eta_model;     /* [i*nb + j]: eta_T there, -; NaN on failure    */
+    int *status;           /* [i*nb + j]: drawbar_status of the optimum     */
+    double *x_regression;  /* [i*nb + j]: drawbar_regression_opt of the
+                              eta_T surface at (B[j], C[i]), SI            */
+} drawbar_study_optimum;
+
+/*
+ * The optimum of A = spec->params[k[0]] over its study range on the full
+ * model (drawbar_maximise_eta_grid, in parallel with spec->threads) at
+ * every pair of levels of C = params[k[2]] and B = params[k[1]] (levels of
+ * each, 0: their study levels), with a the eta_T coefficients of (3.1)
+ * for the regression's optimum.  Returns DRAWBAR_OK, DRAWBAR_ENOMEM,
+ * DRAWBAR_EINVAL, or the status of drawbar_maximise_eta_grid.  Free *opt
+ * with drawbar_study_optimum_free in every case.
+ */
+DRAWBAR_API int drawbar_study_optimum_grid(const drawbar_study_spec *spec,
+                                           const int k[3], const double *a,
+                                           int levels,
+                                           drawbar_study_optimum *opt);
+
+/* Free the arrays of *opt and zero it; accepts NULL. */
+DRAWBAR_API void drawbar_study_optimum_free(drawbar_study_optimum *opt);
+
+/* The thesis's two tractor layouts of MODEL.md section 7. */
+#define DRAWBAR_STUDY_LAYOUTS 2
+
+/* The optimum of A at one tractor layout. */
+typedef struct {
+    const char *name;    /* "isodiametric, no lead", "row-crop layout"     */
+    double C, B;         /* the layout's K_W and L, -                      */
+    double x_regression; /* (3.2): drawbar_regression_opt at (B, C), SI    */
+    double x_model;      /* the full model's maximiser of eta_T, SI; NaN
+                            when status != DRAWBAR_OK                      */
+    double eta_model;    /* eta_T there, -                                 */
+    int status;          /* drawbar_status of the full model's optimum     */
+} drawbar_study_layout;
+
+/*
+ * The optimum of A = spec->params[k[0]] at the two layouts of the thesis:
+ * isodiametric without lead (K_W = 1, L = 0) and row-crop (K_W = 0.7,
+ * L = 0.03), on the regression a (eta_T coefficients of (3.1)) and on the
+ * full model.  The regressors B and C must be L and K_W (DRAWBAR_EINVAL
+ * otherwise).  Returns DRAWBAR_OK when both were attempted; each layout's
+ * status says whether its full-model optimum was found.
+ */
+DRAWBAR_API int drawbar_study_layouts(const drawbar_study_spec *spec,
+                                      const int k[3], const double *a,
+                                      drawbar_study_layout out[DRAWBAR_STUDY_LAYOUTS]);
+
+/* Counts and efficiency ranges of a study's configurations. */
+typedef struct {
+    size_t n_ok;        /* solved (status DRAWBAR_OK)                       */
+    size_t n_noequil;   /* without an equilibrium (DRAWBAR_ENOEQUIL)        */
+    size_t n_failed;    /* any other status                                 */
+    double eta_min[3];  /* smallest eta_e over the solved configurations,
+                           eta_S only where defined; +inf when none, -      */
+    double eta_max[3];  /* largest, -inf when none, -                       */
+} drawbar_study_stats;
+
+/* Summarise a study's result into *s (n_ok + n_noequil + n_failed ==
+ * res->n). */
+DRAWBAR_API void drawbar_study_summarise(const drawbar_study_result *res,
+                                         drawbar_study_stats *s);
+
+/* One task of drawbar_parallel_tasks: must be safe to run concurrently with
+ * the other tasks. */
+typedef void (*drawbar_task_fn)(void *user, int task);
+
+/*
+ * Run fn(user, 0), ..., fn(user, ntasks - 1) in parallel on threads OpenMP
+ * threads (0: the OpenMP default), each task exactly once, and return when
+ * all have finished.  The split over threads is static, so results stored
+ * by task index do not depend on the thread count.  DRAWBAR_EINVAL for
+ * ntasks < 0, threads < 0 or no fn.
+ */
+DRAWBAR_API int drawbar_parallel_tasks(int ntasks, int threads,
+                                       drawbar_task_fn fn, void *user);
+
+/* ------------------------------------------------------------------------ */
+/* Field reports: what follows from the gears' operating points            */
+/* ------------------------------------------------------------------------ */
+
+/* The largest relative residual at a solved field point f, recomputed from
+ * its axle torques (an independent check of drawbar_field_solve): the
+ * engine torque and travel speed of (2.9) and (2.24), the full-throttle
+ * curve (spec->mode FULL_THROTTLE) or the imposed engine speed (ENGINE_SPEED),
+ * and with spec->implement the draft at the travel speed; -. */
+DRAWBAR_API double drawbar_field_point_residual(const drawbar_tractor *t,
+                                                const drawbar_engine *e,
+                                                const drawbar_field_spec *spec,
+                                                const drawbar_field_point *f);
+
+/* The index of the gear of g called name, or given by its number 1 ..
+ * ngears ("3" is the third gear unless a gear is named "3"); -1 when none. */
+DRAWBAR_API int drawbar_gearbox_find(const drawbar_gearbox *g, const char *name);
+
+/* Among pts[0..ngears-1], the feasible gear other than best with the
+ * largest drawbar power (the first of equals); -1 when there is none. */
+DRAWBAR_API int drawbar_field_runner_up(const drawbar_field_point *pts,
+                                        int ngears, int best);
+
+/* The lowest feasible gear of pts[0..ngears-1] (it runs the engine
+ * fastest), -1 when none is feasible. */
+DRAWBAR_API int drawbar_field_lowest_feasible(const drawbar_field_point *pts,
+                                              int ngears);
+
+/* What DRAWBAR_BEST_FUEL ranks the gears by. */
+enum drawbar_fuel_basis {
+    DRAWBAR_FUEL_PER_AREA = 0,        /* fuel_per_area, m^3/m^2         */
+    DRAWBAR_FUEL_PER_HOUR = 1,        /* fuel_volume_rate, m^3/s        */
+    DRAWBAR_FUEL_PER_DRAWBAR_WORK = 2 /* sfc_drawbar, kg/J              */
+};
+
+/* The fuel figure of the best gear's point best: per area with a working
+ * width, else per drawbar work, and at zero pull (no drawbar work) per
+ * hour (enum drawbar_fuel_basis). */
+DRAWBAR_API int drawbar_field_fuel_basis(const drawbar_field_point *best);
+
+/* The fuel figure of p on a basis (enum drawbar_fuel_basis), SI unit of
+ * that basis. */
+DRAWBAR_API double drawbar_field_fuel_figure(const drawbar_field_point *p,
+                                             int basis);
+
+/*
+ * The pull-speed chart of a tractor test: the traction curve
+ * (drawbar_curve, npoints >= 2 points up to the traction limit) put in
+ * every gear of g at full throttle (drawbar_field_engine_point).  Gear k's
+ * curve is v[k*npoints + i] (m/s), F[k*npoints + i] (N) for i < n[k]: its
+ * points up to the first the engine cannot give.  v and F hold ngears *
+ * npoints values, n ngears.  Returns DRAWBAR_OK, DRAWBAR_EINVAL,
+ * DRAWBAR_ENOMEM or drawbar_curve's failure.
+ */
+DRAWBAR_API int drawbar_field_pull_speed(drawbar_solver *solver,
+                                         const drawbar_tractor *t,
+                                         const drawbar_soil *soil_front,
+                                         const drawbar_soil *soil_rear,
+                                         const drawbar_engine *e,
+                                         const drawbar_gearbox *g, int npoints,
+                                         double *v, double *F, size_t *n);
+
+/* ------------------------------------------------------------------------ */
+/* Drive modes compared: MFWD against 2WD                                   */
+/* ------------------------------------------------------------------------ */
+
+/* Light pulls of drawbar_drive_compare. */
+#define DRAWBAR_DRIVE_LIGHT_PULLS 9
+
+/* The same tractor in MFWD and in 2WD (front axle disengaged, M_f = 0). */
+typedef struct {
+    drawbar_tractor tractor_mfwd, tractor_2wd; /* the tractor in each mode */
+    drawbar_curve_info mfwd, twowd; /* their curves' summaries            */
+    double F_light_lo, F_light_hi;  /* range of the light pulls, N: from 0
+                                       (or from inside the wind-up band at
+                                       negative pulls, at least -0.25 W) to
+                                       past the wind-up band, at least
+                                       0.1 W, at most 0.9 of either
+                                       traction limit                      */
+    drawbar_point light_mfwd[DRAWBAR_DRIVE_LIGHT_PULLS]; /* MFWD at the
+                                       light pulls, equally spaced          */
+    drawbar_point light_2wd[DRAWBAR_DRIVE_LIGHT_PULLS];  /* 2WD there       */
+    int light_2wd_ok[DRAWBAR_DRIVE_LIGHT_PULLS]; /* 1: light_2wd[i] has an
+                                       equilibrium (a braking rear axle at
+                                       a negative pull may have none)      */
+    double F_circ;                  /* the pull below which an MFWD axle's
+                                       power is negative (power
+                                       circulates), N, by bisection to
+                                       2^-60 of the range; NaN when the
+                                       light pulls do not cross it          */
+} drawbar_drive_comparison;
+
+/*
+ * Compare the drive modes of *t on the soils: the efficiency curves
+ * (drawbar_curve, npoints >= 2, up to each traction limit) into pm (MFWD)
+ * and p2 (2WD), npoints each, the light pulls and the circulation pull
+ * into *c.  Returns DRAWBAR_OK, DRAWBAR_EINVAL, or the first failing
+ * solve's status.
+ */
+DRAWBAR_API int drawbar_drive_compare(drawbar_solver *ws, const drawbar_tractor *t,
+                                      const drawbar_soil *sf,
+                                      const drawbar_soil *sr, int npoints,
+                                      drawbar_point *pm, drawbar_point *p2,
+                                      drawbar_drive_comparison *c);
+
+/* The rear axle's angular speed at travel speed v (m/s) at the point p:
+ * v / (r_r (1 - s_r)), rad/s. */
+DRAWBAR_API double drawbar_rear_axle_speed(const drawbar_tractor *t,
+                                           const drawbar_point *p, double v);
+
+/* The static load of one wheel of an axle (0 front, 1 rear) of *t at
+ * rest on level ground: half the axle's share of the weight,
+ * 0.5 W (1 - K_M) front, 0.5 W K_M rear, N. */
+DRAWBAR_API double drawbar_static_wheel_load(const drawbar_tractor *t, int axle);
+
+/* 1 when the wheel model (enum drawbar_wheel_model) can run on both soils:
+ * the Wong-Reece wheel always, the cone-index models only where both soils
+ * give a cone index CI > 0; 0 otherwise. */
+DRAWBAR_API int drawbar_wheel_model_usable(int model,
+                                           const drawbar_soil *soil_front,
+                                           const drawbar_soil *soil_rear);
+
+/* ------------------------------------------------------------------------ */
+/* Calibration defaults by kind of test data                                */
+/* ------------------------------------------------------------------------ */
+
+/* The soil a calibration starts from when none is given: for single-wheel
+ * data "lete-sand"; for tractor tests preset_soil (the test soil of the
+ * first tractor's preset; may be NULL or "") or else "tilled-loam".  A
+ * soil preset name, never NULL. */
+DRAWBAR_API const char *drawbar_calib_default_soil(int kind,
+                                                   const char *preset_soil);
+
+/* The parameters fitted when none are chosen (bit mask of enum
+ * drawbar_calib_param): for single-wheel data the soil's n, k_phi, c, phi
+ * and J_0; for tractor tests those of drawbar_calib_default. */
+DRAWBAR_API unsigned drawbar_calib_default_fit(int kind);
+
+/* The tractive efficiency of a drawbar test from its measured powers:
+ * drawbar power over engine power, F_DP v / (M_e omega_e), with F_DP in N,
+ * v in m/s, M_e in N m, omega_e in rad/s; -.  (In (0, 1] for consistent
+ * data; the caller checks.) */
+DRAWBAR_API double drawbar_calib_eta_measured(double F_DP, double v,
+                                              double M_e, double omega_e);
+
+/*
+ * The calibrated model's curve of test `test` (0 .. spec->ntests-1) in
+ * channel ch, for drawing against the data: tractor tests the curve of
+ * tractors[test] (with the fitted eta_tr when it was fitted) on res->soil,
+ * up to 81 points (cx = F_DP/W, -; cy = the channel in its unit; eta_T
+ * only at positive pulls); single-wheel data one curve of 41 slips over
+ * the test's slip range (cx = s, -) per distinct wheel load of the test
+ * (at most 8), each followed by a NaN point (a break), cy = H, M or z (N,
+ * N m, m; NaN where the wheel has no solution).  At most cap points;
+ * returns how many (0 when the tractor's curve fails).
+ */
+DRAWBAR_API size_t drawbar_calib_model_curve(drawbar_solver *ws,
+                                             const drawbar_calib_spec *spec,
+                                             const drawbar_calib_result *res,
+                                             int test, int ch, double *cx,
+                                             double *cy, size_t cap);
+
+/* The single-wheel rig over slips[0..n-1] (-1 < s <= 1): the wheel of
+ * radius r and width b (m) carrying V (N) on *soil at each slip
+ * (drawbar_wheel_solve_load) into out[i], in order.  Returns DRAWBAR_OK,
+ * or the status of the first slip without a solution (DRAWBAR_ERANGE: no
+ * entry angle carries V) with *failed = its index; DRAWBAR_EINVAL for
+ * NULL arguments. */
+DRAWBAR_API int drawbar_wheel_sweep(drawbar_solver *solver, double r, double b,
+                                    const drawbar_soil *soil,
+                                    const double *slips, size_t n, double V,
+                                    drawbar_wheel *out, size_t *failed);
+
+/*
+ * The efficiency curve of *t (drawbar_curve: npoints points, up to F_max
+ * N, or to the traction limit when F_max <= 0) with each wheel model
+ * models[i] (enum drawbar_wheel_model) in place of t->wheel_model, into
+ * pts[i][0..npoints-1] and info[i], in order.  Returns DRAWBAR_OK with
+ * *failed = -1, or the first failing model's status with *failed = its
+ * index (e.g. DRAWBAR_ENOEQUIL: F_max above that model's traction limit).
+ */
+DRAWBAR_API int drawbar_curves_by_model(drawbar_solver *solver,
+                                        const drawbar_tractor *t,
+                                        const drawbar_soil *soil_front,
+                                        const drawbar_soil *soil_rear,
+                                        const int *models, int nmodels,
+                                        int npoints, double F_max,
+                                        drawbar_point *const *pts,
+                                        drawbar_curve_info *info, int *failed);
+
 #ifdef __cplusplus
 }
 #endif

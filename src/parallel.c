@@ -1,16 +1,17 @@
 /*
  * parallel.c -- the one place that picks the thread count of a parallel
- * loop (design study, calibration starts, the CLI's output formatting).
- * An environment asking for more threads than drawbar can use (say
- * OMP_NUM_THREADS=100000) must not reach the OpenMP runtime, which cannot
- * start that many: the count is capped at DRAWBAR_MAX_THREADS and at the
- * number of work items.
+ * loop (design study, calibration starts, study analyses), and a parallel
+ * loop over independent tasks for callers of the library, so that the
+ * command-line tool needs no OpenMP itself.  An environment asking for more
+ * threads than drawbar can use (say OMP_NUM_THREADS=100000) must not reach
+ * the OpenMP runtime, which cannot start that many: the count is capped at
+ * DRAWBAR_MAX_THREADS and at the number of work items.
  */
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
-#include "drawbar.h"
+#include "internal.h"
 
 int drawbar_thread_count(int requested, size_t work_items)
 {
@@ -26,4 +27,19 @@ int drawbar_thread_count(int requested, size_t work_items)
     if (work_items < (size_t)nt)
         nt = (int)work_items;
     return nt < 1 ? 1 : nt;
+}
+
+int drawbar_parallel_tasks(int ntasks, int threads, drawbar_task_fn fn,
+                           void *user)
+{
+    if (ntasks < 0 || threads < 0 || !fn)
+        return DRAWBAR_EINVAL;
+    int nt = drawbar_thread_count(threads, (size_t)ntasks);
+    (void)nt; /* NOLINT: read by num_threads() */
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(nt)
+#endif
+    for (int i = 0; i < ntasks; i++)
+        fn(user, i);
+    return DRAWBAR_OK;
 }
