@@ -9,7 +9,7 @@
 #include "internal.h"
 
 #define DBI_ZERO_INIT(fn, type)                                            \
-    void fn(type *x)                                                       \
+    void fn(type *x) /* NOLINT(bugprone-macro-parentheses): a type */     \
     {                                                                      \
         if (x)                                                             \
             memset(x, 0, sizeof *x);                                       \

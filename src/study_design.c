@@ -205,8 +205,11 @@ int drawbar_study_optimum_grid(const drawbar_study_spec *spec, const int k[3],
         drawbar_study_optimum_free(opt);
         return DRAWBAR_ENOMEM;
     }
-    drawbar_study_linspace(pC, (int)opt->nc, opt->C);
-    drawbar_study_linspace(pB, (int)opt->nb, opt->B);
+    if (drawbar_study_linspace(pC, (int)opt->nc, opt->C) != DRAWBAR_OK
+        || drawbar_study_linspace(pB, (int)opt->nb, opt->B) != DRAWBAR_OK) {
+        drawbar_study_optimum_free(opt);
+        return DRAWBAR_EINVAL;
+    }
     for (size_t i = 0; i < opt->nc; i++)
         for (size_t j = 0; j < opt->nb; j++)
             opt->x_regression[i * opt->nb + j] =
