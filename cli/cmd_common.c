@@ -233,6 +233,7 @@ int cli_status_exit_e(int status, const char *what, const drawbar_error *e)
     case DRAWBAR_ERANGE:
         return CLI_EXIT_NOEQUIL;
     case DRAWBAR_ENOCONV:
+    case DRAWBAR_EPHYS:
         return CLI_EXIT_NOCONV;
     default:
         return CLI_EXIT_INTERNAL;

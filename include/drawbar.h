@@ -76,9 +76,13 @@ enum drawbar_status {
     DRAWBAR_ENOCONV = 3,  /* the solver did not reach the residual tolerance */
     DRAWBAR_ENOMEM = 4,   /* an allocation failed */
     DRAWBAR_EUNKNOWN = 5, /* unknown name (parameter, preset) */
-    DRAWBAR_ERANGE = 6    /* a requested point is outside the computable range
+    DRAWBAR_ERANGE = 6,   /* a requested point is outside the computable range
                              (e.g. a wheel load no entry angle up to the
                              model's largest, 1.4 rad = 80 deg, can carry) */
+    DRAWBAR_EPHYS = 7     /* the equilibrium found violates a physical
+                             invariant of drawbar_point (see
+                             drawbar_point_check): no physical operating
+                             point; the report names the invariant */
 };
 
 /* A short English description of a status code ("no equilibrium: ...").
@@ -474,6 +478,66 @@ typedef struct {
 } drawbar_point;
 
 /*
+ * The physical invariants of an operating point.  Every point the library
+ * returns with DRAWBAR_OK (drawbar_solve, drawbar_solve_slip,
+ * drawbar_traction_limit and all that build on them: drawbar_curve points,
+ * the sweet spot and the limit of drawbar_curve_info, drawbar_sweet_spot,
+ * field, ballast and tyre-pressure points, study and calibration points),
+ * and the limit point returned with DRAWBAR_ENOEQUIL, satisfies all of
+ * them; when the equilibrium found violates one the call returns
+ * DRAWBAR_EPHYS instead, and the solver's report (drawbar_solver_error)
+ * names the invariant and its values.  W is the weight, tol the residual
+ * tolerance (drawbar_options.tol), s the slip of an axle, r its rolling
+ * radius, omega its speed and v the travel speed.
+ *
+ *  1. Finite: every number is finite except the documented NaNs (K_P and
+ *     eta_S when K_P_defined == 0, i.e. F_DP == 0; the angles and sinkages
+ *     when geometry_defined == 0; K_T when M_f + M_r == 0).
+ *  2. Kinematics: -1 < s_f, s_r <= 1 (below -1 the wheel turns backwards,
+ *     (2.3) has no meaning), and in MFWD s_r = (1 + L) s_f - L (2.8) to
+ *     rounding: both axles of the rigid frame travel at one speed.
+ *  3. Balance: V_f, V_r >= 0 (the soil carries a wheel in compression
+ *     only), and the chassis balance (2.1) holds at the reported forces:
+ *     |H_f + H_r - F_DP|, |V_f + V_r - W| <= (2 tol + 1e-12) W, the moment
+ *     about the rear hub to the same tolerance times W r_r, and in 2WD
+ *     |M_f| (towed wheels) to it times W r_f.
+ *  4. Energy: the soil is passive, so no axle gives out more power (H v)
+ *     than its torque puts in (M omega): per unit rim speed omega r,
+ *     M / r - H (1 - s) >= 0 (to (2 tol + 1e-12) W) on each axle.  Summed
+ *     over the axles this is F_DP v <= the power into the axles.
+ *  5. Slip signs: a positive pull needs a slipping axle (s > 0; in 2WD the
+ *     driven rear one).  A skidding wheel (s < 0) runs with its rim slower
+ *     than the ground, so the soil's shear on the rim opposes it and, with
+ *     the compaction resistance, brakes the tractor: with no axle slipping
+ *     a forward pull would have the wheels pushed by the soil (eta_S > 1
+ *     with both H > 0).  Per axle the model allows a small skid with H > 0
+ *     (Wong-Reece gives a sunk wheel forward shear at zero slip): inside
+ *     the wind-up band (windup == 1, s_f > 0 > s_r) that is the documented
+ *     circulating-power state.  Negative pulls (a pushed tractor) are
+ *     documented for drawbar_solve (|F_DP| < 10 W) and drawbar_solve_slip;
+ *     the efficiency ranges below apply to positive pulls only.
+ *  6. Efficiencies: eta_T = eta_tr eta_S eta_M (2.23) = eta_T_direct to
+ *     rounding (1e-9 relative), eta_T = 0 at F_DP == 0; for F_DP > 0,
+ *     0 <= eta_T <= eta_tr (from 4: the drawbar power is at most what the
+ *     axles take in), and eta_S, eta_M in [0, 1] unless an axle's net force
+ *     opposes its slip (H s < 0: the wind-up band, or a slipping axle whose
+ *     rolling resistance exceeds its thrust), where (2.23) splits the same
+ *     power differently (eta_S > 1 with eta_M below eta_T / eta_tr, or both
+ *     negative); with every H s >= 0, eta_S <= 1 follows from
+ *     eta_S = F_DP v / (sum of H omega r).
+ *
+ * drawbar_point_check re-checks a point p of tractor t (e.g. one read back
+ * or built by a front end) against the list, tol being the residual
+ * tolerance it was solved to (1e-15 .. 1e-3; drawbar_options.tol, default
+ * 1e-10).  Returns DRAWBAR_OK, DRAWBAR_EPHYS (err names the invariant: key
+ * the field at fault, its value, and a message with the values involved)
+ * or DRAWBAR_EINVAL for a NULL argument, a bad tol or a tractor that fails
+ * drawbar_tractor_check.  err may be NULL.
+ */
+DRAWBAR_API int drawbar_point_check(const drawbar_tractor *t, const drawbar_point *p,
+                        double tol, drawbar_error *err);
+
+/*
  * Solve the MFWD equilibrium (2.31) for the drawbar pull F_DP (N): the slips,
  * entry angles, forces and efficiencies of both axles.  soil_rear may equal
  * soil_front.  guess == NULL is a cold start; otherwise the s_f, theta_1f,
@@ -486,7 +550,9 @@ typedef struct {
  * DRAWBAR_ENOEQUIL (F_DP is above the traction limit: out holds the point at
  * the traction limit instead, out->F_DP being the limit), or
  * DRAWBAR_ENOCONV (no verified solution: *out is unspecified and must not
- * be used).  On failure drawbar_solver_error(solver) names the value at
+ * be used), or DRAWBAR_EPHYS (the equilibrium found violates an invariant
+ * of drawbar_point_check, e.g. a positive pull with both slips negative:
+ * *out holds it, for diagnosis only).  On failure drawbar_solver_error(solver) names the value at
  * fault (key "F_DP" for a pull beyond |F_DP| < 10 W or above the traction
  * limit, else the tractor's or soil's field), its limit and why.
  */
@@ -498,7 +564,9 @@ DRAWBAR_API int drawbar_solve(drawbar_solver *solver, const drawbar_tractor *t,
  * F_DP(slip) along the equilibrium.  The imposed slip is s_f in MFWD (s_r
  * follows from (2.8)) and s_r in 2WD (s_f of the towed wheels is solved
  * for); -0.9 < slip <= 1, and in MFWD also s_r > -0.9 (DRAWBAR_EINVAL
- * below: a wheel turning backwards is outside the model). */
+ * below: a wheel turning backwards is outside the model).  The pull found
+ * may be negative.  Returns DRAWBAR_OK, DRAWBAR_EINVAL, DRAWBAR_ENOCONV or
+ * DRAWBAR_EPHYS (see drawbar_point_check). */
 DRAWBAR_API int drawbar_solve_slip(drawbar_solver *solver, const drawbar_tractor *t,
                        const drawbar_soil *soil_front,
                        const drawbar_soil *soil_rear, double s_f,
@@ -511,7 +579,9 @@ DRAWBAR_API int drawbar_solve_slip(drawbar_solver *solver, const drawbar_tractor
  * high hitch would rear up: beyond that slip the chassis has no
  * equilibrium), the limit is the last pull with an equilibrium, found by
  * bisection on the slip; there V_f is ~0 (drawbar_front_unloaded says
- * so).  Returns DRAWBAR_OK, DRAWBAR_EINVAL or DRAWBAR_ENOCONV. */
+ * so).  Returns DRAWBAR_OK, DRAWBAR_EINVAL, DRAWBAR_ENOCONV or
+ * DRAWBAR_EPHYS (the point at the limit violates an invariant of
+ * drawbar_point_check). */
 DRAWBAR_API int drawbar_traction_limit(drawbar_solver *solver, const drawbar_tractor *t,
                            const drawbar_soil *soil_front,
                            const drawbar_soil *soil_rear, drawbar_point *out);

@@ -48,6 +48,12 @@
 #define C12_PENALTY 100.0
 /* Traction-limit penalty: (F_DP - F_limit) / (LIMIT_SCALE * W). */
 #define LIMIT_SCALE 0.01
+/* A point that violates the slip-sign invariant (drawbar_point_check: a
+ * positive pull with no axle slipping) is penalised smoothly by how far
+ * the driven slip is below zero, (-s) / SKID_SCALE, so that a fit started
+ * in such a soil is led back to physical points instead of meeting a wall
+ * of FAIL_RESIDUAL. */
+#define SKID_SCALE 0.01
 
 static const char *const param_names[NP] = {
     "c_1", "c_2", "n", "k_c", "k_phi", "c", "phi", "j_0", "eta_tr"};
@@ -352,7 +358,10 @@ static void evaluate(fitctx *c, const double *x, const drawbar_point *guess,
                 }
             }
             status[i] = rc;
-            if (rc == DRAWBAR_OK || rc == DRAWBAR_ENOEQUIL) {
+            double skid = t.drive == DRAWBAR_DRIVE_2WD ? -pt->s_r
+                                                       : -fmax(pt->s_f, pt->s_r);
+            int skidding = rc == DRAWBAR_EPHYS && skid >= 0.0;
+            if (rc == DRAWBAR_OK || rc == DRAWBAR_ENOEQUIL || skidding) {
                 y[DRAWBAR_CH_ETA_T] = pt->eta_T;
                 y[DRAWBAR_CH_S_F] = pt->s_f;
                 y[DRAWBAR_CH_S_R] = pt->s_r;
@@ -363,10 +372,12 @@ static void evaluate(fitctx *c, const double *x, const drawbar_point *guess,
                     limit[i] = pt->F_DP;
                     penalty = (o->F_DP - pt->F_DP) / (LIMIT_SCALE * t.W);
                 }
+                if (skidding)
+                    penalty = skid / SKID_SCALE;
             } else {
                 penalty = FAIL_RESIDUAL;
             }
-            prev_ok = rc == DRAWBAR_OK;
+            prev_ok = rc == DRAWBAR_OK || skidding;
             prev_test = o->test;
             prev = i;
         } else {

@@ -671,6 +671,17 @@ static int solve_slip_run(drawbar_solver *ws, const drawbar_tractor *t,
     return DRAWBAR_OK;
 }
 
+/* Check a point the public calls return (status rc: OK, or ENOEQUIL with
+ * the limit point) against the invariants of drawbar_point_check; returns
+ * rc, or DRAWBAR_EPHYS with ws->err naming the invariant that fails. */
+static int verify_point(drawbar_solver *ws, const drawbar_tractor *t, int rc,
+                        const drawbar_point *p)
+{
+    if (rc != DRAWBAR_OK && rc != DRAWBAR_ENOEQUIL)
+        return rc;
+    return dbi_point_invariants(t, p, ws->opts.tol, &ws->err) ? DRAWBAR_EPHYS : rc;
+}
+
 int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr, double sigma,
                        const drawbar_point *guess, drawbar_point *out)
@@ -678,7 +689,7 @@ int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
     if (!ws)
         return DRAWBAR_EINVAL;
     dbi_solver_begin(ws);
-    int rc = solve_slip_run(ws, t, sf, sr, sigma, guess, out);
+    int rc = verify_point(ws, t, solve_slip_run(ws, t, sf, sr, sigma, guess, out), out);
     return dbi_solver_end(ws, rc, "drawbar_solve_slip");
 }
 
@@ -833,7 +844,7 @@ int drawbar_traction_limit(drawbar_solver *ws, const drawbar_tractor *t,
     if (!ws)
         return DRAWBAR_EINVAL;
     dbi_solver_begin(ws);
-    int rc = traction_limit_run(ws, t, sf, sr, out);
+    int rc = verify_point(ws, t, traction_limit_run(ws, t, sf, sr, out), out);
     return dbi_solver_end(ws, rc, "drawbar_traction_limit");
 }
 
@@ -986,7 +997,7 @@ int drawbar_solve(drawbar_solver *ws, const drawbar_tractor *t,
     if (!ws)
         return DRAWBAR_EINVAL;
     dbi_solver_begin(ws);
-    int rc = solve_run(ws, t, sf, sr, F, guess, out);
+    int rc = verify_point(ws, t, solve_run(ws, t, sf, sr, F, guess, out), out);
     if (rc == DRAWBAR_ENOEQUIL)
         dbi_error_num(&ws->err, rc, "F_DP", F, "%g kN is above the traction "
                       "limit %g kN (F_DP/W = %.3f) of this tractor on this soil: "

@@ -206,6 +206,14 @@ void dbi_eq_point_unknowns(const drawbar_tractor *t, const drawbar_point *p,
  * the wheels and not only through the moment equation. */
 int dbi_eq_wheels_depend_on_split(const drawbar_tractor *t);
 
+/* ---- invariants.c ----------------------------------------------------- */
+
+/* The invariants of drawbar_point_check at the residual tolerance tol:
+ * DRAWBAR_OK, or DRAWBAR_EPHYS with err (may be NULL) naming the one that
+ * fails. */
+int dbi_point_invariants(const drawbar_tractor *t, const drawbar_point *p,
+                         double tol, drawbar_error *err);
+
 /* Solve A x = b for n <= 4 (A row-major, destroyed); -1 if singular. */
 int dbi_eq_lin_solve(int n, double *A, double *b);
 

@@ -23,6 +23,9 @@ const char *drawbar_strerror(int status)
     case DRAWBAR_ERANGE:
         return "out of the computable range (e.g. a wheel load that no "
                "entry angle up to 1.4 rad, 80 degrees, can carry)";
+    case DRAWBAR_EPHYS:
+        return "no physical operating point: the equilibrium found violates "
+               "a physical invariant (energy, loads, slips or efficiencies)";
     default:
         return "unknown status";
     }

@@ -137,7 +137,7 @@ static void test_every_status(void **state)
     drawbar_solver *ws = drawbar_solver_alloc(NULL);
     assert_non_null(ws);
     drawbar_point p;
-    int seen_status[7] = {0};
+    int seen_status[DRAWBAR_EPHYS + 1] = {0};
 
     /* DRAWBAR_OK: the reference point */
     int rc = drawbar_solve(ws, &t, &s, &s, 27.5e3, NULL, &p);
@@ -201,7 +201,19 @@ static void test_every_status(void **state)
     assert_int_equal(rc, DRAWBAR_ERANGE);
     seen_status[rc] = 1;
 
-    for (int k = 0; k <= DRAWBAR_ERANGE; k++) {
+    /* DRAWBAR_EPHYS: the standard tractor at 127 t on LETE sand finds an
+     * equilibrium at 0.167 W with both slips negative */
+    drawbar_tractor heavy;
+    drawbar_soil sand;
+    assert_int_equal(drawbar_tractor_preset_get("standard", &heavy), DRAWBAR_OK);
+    assert_int_equal(drawbar_soil_preset_get("lete-sand", &sand), DRAWBAR_OK);
+    heavy.W = 1.24924e6;
+    rc = drawbar_solve(ws, &heavy, &sand, &sand, 0.167 * heavy.W, NULL, &p);
+    assert_int_equal(rc, DRAWBAR_EPHYS);
+    assert_int_equal(drawbar_solver_error(ws)->status, DRAWBAR_EPHYS);
+    seen_status[rc] = 1;
+
+    for (int k = 0; k <= DRAWBAR_EPHYS; k++) {
         if (!seen_status[k]) {
             print_error("status %d (%s) was not produced\n", k, drawbar_strerror(k));
             fail();
@@ -211,7 +223,7 @@ static void test_every_status(void **state)
         for (int j = 0; j < k; j++)
             assert_string_not_equal(drawbar_strerror(j), drawbar_strerror(k));
     }
-    assert_string_equal(drawbar_strerror(DRAWBAR_ERANGE + 1), "unknown status");
+    assert_string_equal(drawbar_strerror(DRAWBAR_EPHYS + 1), "unknown status");
     assert_string_equal(drawbar_strerror(-1), "unknown status");
     drawbar_solver_free(ws);
 }

@@ -382,9 +382,9 @@ static void test_status_strings(void **state)
     (void)state;
     const int codes[] = {DRAWBAR_OK,     DRAWBAR_EINVAL,   DRAWBAR_ENOEQUIL,
                          DRAWBAR_ENOCONV, DRAWBAR_ENOMEM,   DRAWBAR_EUNKNOWN,
-                         DRAWBAR_ERANGE};
+                         DRAWBAR_ERANGE, DRAWBAR_EPHYS};
     const char *key[] = {"success", "invalid", "no equilibrium", "no convergence",
-                         "memory", "unknown name", "range"};
+                         "memory", "unknown name", "range", "physical"};
     const int nc = (int)(sizeof codes / sizeof codes[0]);
     for (int i = 0; i < nc; i++) {
         const char *s = drawbar_strerror(codes[i]);
@@ -394,7 +394,7 @@ static void test_status_strings(void **state)
         for (int j = 0; j < i; j++)
             assert_string_not_equal(s, drawbar_strerror(codes[j]));
     }
-    assert_string_equal(drawbar_strerror(7), "unknown status");
+    assert_string_equal(drawbar_strerror(8), "unknown status");
     assert_string_equal(drawbar_strerror(-1), "unknown status");
     assert_string_equal(drawbar_version(), DRAWBAR_VERSION);
 
