@@ -19,10 +19,12 @@ static int is_2wd(const drawbar_tractor *t)
     return t->drive == DRAWBAR_DRIVE_2WD;
 }
 
-/* a == b to rounding, plus slack (relative) */
+/* a == b to rounding, plus slack (relative); efficiencies are of order
+ * one, so 1e-12 absolute (e.g. eta_T = 0 at full slip, where the driveline
+ * form is 1 - s_r = 1e-17 instead of 0) */
 static int close_rel(double a, double b, double slack)
 {
-    return fabs(a - b) <= (ROUND_REL + slack) * (fabs(a) + fabs(b)) + 1e-300;
+    return fabs(a - b) <= (ROUND_REL + slack) * (fabs(a) + fabs(b)) + 1e-12;
 }
 
 /* 1: every number of p finite, except the documented NaNs. */
