@@ -679,7 +679,12 @@ static int verify_point(drawbar_solver *ws, const drawbar_tractor *t, int rc,
 {
     if (rc != DRAWBAR_OK && rc != DRAWBAR_ENOEQUIL)
         return rc;
-    return dbi_point_invariants(t, p, ws->opts.tol, &ws->err) ? DRAWBAR_EPHYS : rc;
+    if (dbi_point_invariants(t, p, ws->opts.tol, &ws->err) == DRAWBAR_OK)
+        return rc;
+    if (rc == DRAWBAR_ENOEQUIL) /* the pull asked for is above this point's */
+        dbi_error_prefix(&ws->err, DRAWBAR_EPHYS, "above the traction limit, "
+                         "whose point is not physical: ");
+    return DRAWBAR_EPHYS;
 }
 
 int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,

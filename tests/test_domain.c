@@ -18,7 +18,10 @@
  * documented status consistent with the traction limit: DRAWBAR_ENOEQUIL
  * only above it (with the limit point returned), DRAWBAR_ENOCONV or
  * DRAWBAR_ERANGE (documented, counted and printed), DRAWBAR_EINVAL only for
- * an input the library rejects (k_c / b + k_phi <= 0).  Anything else -- a
+ * an input the library rejects (k_c / b + k_phi <= 0), DRAWBAR_EPHYS (an
+ * equilibrium that violates a physical invariant of drawbar_point_check,
+ * counted by the invariant its report names; tests/test_invariants.c
+ * re-checks those independently).  Anything else -- a
  * NaN, an Inf, an unverified residual, an undocumented status, an
  * equilibrium above the traction limit or none below it, an iteration count
  * beyond the caps -- is an unexplained failure, and the test requires zero.
@@ -141,6 +144,10 @@ enum outcome {
                         equilibrium: a known solver issue, reported;
                         move below FIRST_UNEXPLAINED once fixed          */
     OUT_INVAL,       /* DRAWBAR_EINVAL for an input the library rejects  */
+    OUT_EPHYS_SLIP,  /* EPHYS: a positive pull with no axle slipping     */
+    OUT_EPHYS_ENERGY, /* EPHYS: an axle gives out more than it takes in  */
+    OUT_EPHYS_ETA,   /* EPHYS: an efficiency out of its range            */
+    OUT_EPHYS_OTHER, /* EPHYS: another invariant of drawbar_point_check  */
     /* unexplained: */
     OUT_NONFINITE,   /* NaN or Inf in a converged point                  */
     OUT_RESIDUAL,    /* residual not verified                            */
@@ -150,6 +157,7 @@ enum outcome {
     OUT_ITERATIONS,  /* more iterations than the caps allow              */
     OUT_MISSED,      /* ENOCONV where the scan found a stable equilibrium */
     OUT_STATUS,      /* an undocumented status                           */
+    OUT_EPHYS_BARE,  /* EPHYS without a report naming the invariant      */
     N_OUTCOMES
 };
 #define FIRST_UNEXPLAINED OUT_NONFINITE
@@ -163,6 +171,10 @@ static const char *const outcome_names[N_OUTCOMES] = {
     "ENOCONV: stable only with s_r < 0",
     "KNOWN ISSUE: 2WD ENOCONV, equilibrium exists",
     "EINVAL: k_c / b + k_phi <= 0",
+    "EPHYS: positive pull, no axle slipping",
+    "EPHYS: an axle gives out more than it takes",
+    "EPHYS: an efficiency out of its range",
+    "EPHYS: another invariant",
     "UNEXPLAINED: NaN or Inf",
     "UNEXPLAINED: residual",
     "UNEXPLAINED: eta_T outside [0, 1]",
@@ -170,12 +182,13 @@ static const char *const outcome_names[N_OUTCOMES] = {
     "UNEXPLAINED: ENOEQUIL below limit",
     "UNEXPLAINED: iterations",
     "UNEXPLAINED: ENOCONV, equilibrium exists",
-    "UNEXPLAINED: undocumented status"};
+    "UNEXPLAINED: undocumented status",
+    "UNEXPLAINED: EPHYS without a report"};
 
 /* Outcomes of drawbar_traction_limit, explained the same way. */
 enum limit_outcome {
     LIM_OK, LIM_OK_LIFTOFF, LIM_LIFTOFF, LIM_SINKAGE, LIM_UNSTABLE, LIM_INVAL,
-    LIM_KNOWN_2WD, LIM_BAD_POINT, LIM_LIFTOFF_LOW, LIM_MISSED, LIM_STATUS,
+    LIM_KNOWN_2WD, LIM_EPHYS, LIM_BAD_POINT, LIM_LIFTOFF_LOW, LIM_MISSED, LIM_STATUS,
     N_LIMIT_OUTCOMES
 };
 #define LIM_FIRST_UNEXPLAINED LIM_BAD_POINT
@@ -188,6 +201,7 @@ static const char *const limit_names[N_LIMIT_OUTCOMES] = {
     "ENOCONV: path not computable",
     "EINVAL: k_c / b + k_phi <= 0",
     "KNOWN ISSUE: 2WD ENOCONV on a computable path",
+    "EPHYS: the limit point is not physical",
     "UNEXPLAINED: NaN, Inf or residual",
     "UNEXPLAINED: lift-off limit below the scan",
     "UNEXPLAINED: ENOCONV on a computable path",
@@ -344,6 +358,23 @@ static enum outcome explain_noconv(const drawbar_tractor *t,
     return OUT_UNSTABLE;
 }
 
+/* DRAWBAR_EPHYS: the invariant the report names (by its key, see
+ * src/invariants.c): F_DP for the slip signs, M_f / M_r for the energy of
+ * an axle, eta_* for the efficiencies. */
+static enum outcome explain_ephys(const drawbar_solver *ws)
+{
+    const drawbar_error *e = drawbar_solver_error(ws);
+    if (e->status != DRAWBAR_EPHYS || !e->message[0] || !e->key[0])
+        return OUT_EPHYS_BARE;
+    if (strcmp(e->key, "F_DP") == 0 && strstr(e->message, "slipping"))
+        return OUT_EPHYS_SLIP;
+    if (strcmp(e->key, "M_f") == 0 || strcmp(e->key, "M_r") == 0)
+        return strstr(e->message, "more power") ? OUT_EPHYS_ENERGY : OUT_EPHYS_OTHER;
+    if (strncmp(e->key, "eta_", 4) == 0)
+        return OUT_EPHYS_ETA;
+    return OUT_EPHYS_OTHER;
+}
+
 static enum outcome classify(drawbar_solver *ws, const drawbar_tractor *t,
                              const drawbar_soil *sf, const drawbar_soil *sr,
                              double F, double F_lim, int have_lim, int rc,
@@ -388,7 +419,9 @@ static enum outcome classify(drawbar_solver *ws, const drawbar_tractor *t,
             !(sr->k_c / t->b_r + sr->k_phi > 0.0))
             return OUT_INVAL;
         return OUT_STATUS;
-    default: /* drawbar_solve documents OK, EINVAL, ENOEQUIL, ENOCONV */
+    case DRAWBAR_EPHYS:
+        return explain_ephys(ws);
+    default: /* drawbar_solve documents OK, EINVAL, ENOEQUIL, ENOCONV, EPHYS */
         return OUT_STATUS;
     }
 }
@@ -490,6 +523,9 @@ static void test_whole_domain(void **state)
                  : sc.liftoff ? LIM_LIFTOFF
                  : sc.sinkage ? LIM_SINKAGE
                               : LIM_UNSTABLE;
+        } else if (lrc == DRAWBAR_EPHYS) {
+            lo = drawbar_solver_error(ws)->status == DRAWBAR_EPHYS ? LIM_EPHYS
+                                                                   : LIM_STATUS;
         } else if (lrc == DRAWBAR_EINVAL &&
                    (!(sf.k_c / t.b_f + sf.k_phi > 0.0) ||
                     !(sr.k_c / t.b_r + sr.k_phi > 0.0))) {
