@@ -258,8 +258,9 @@ static int solve_config(drawbar_solver *ws, const drawbar_study_spec *spec,
         rc = drawbar_solve(ws, &t, &spec->soil_front, &spec->soil_rear,
                            spec->F_DP, g, p);
         (*nsolves)++;
-        if (rc == DRAWBAR_ENOCONV && g) {
-            /* a poor warm start: the answer must not depend on it */
+        if ((rc == DRAWBAR_ENOCONV || rc == DRAWBAR_EPHYS) && g) {
+            /* a poor warm start (no root, or a root that is not physical):
+             * the answer must not depend on it */
             rc = drawbar_solve(ws, &t, &spec->soil_front, &spec->soil_rear,
                                spec->F_DP, NULL, p);
             (*nsolves)++;
@@ -782,7 +783,7 @@ static double opt_eval(opt1d *o, double x, drawbar_point *p)
         else
             rc = drawbar_solve(o->ws, &t, o->sf, o->sr, o->F,
                                o->have_last ? &o->last : NULL, p);
-        if (rc == DRAWBAR_ENOCONV && o->have_last && !o->sweet)
+        if ((rc == DRAWBAR_ENOCONV || rc == DRAWBAR_EPHYS) && o->have_last && !o->sweet)
             rc = drawbar_solve(o->ws, &t, o->sf, o->sr, o->F, NULL, p);
     }
     if (rc != DRAWBAR_OK)

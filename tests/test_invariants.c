@@ -443,9 +443,70 @@ static void test_every_success_is_physical(void **state)
     assert_int_equal(ty.ephys_unconfirmed, 0);
 }
 
+/* drawbar_point_check on a good point and on points broken one invariant
+ * at a time: each is named by its key. */
+static void expect_ephys(const drawbar_tractor *t, const drawbar_point *p,
+                         const char *key)
+{
+    drawbar_error e;
+    assert_int_equal(drawbar_point_check(t, p, 1e-10, &e), DRAWBAR_EPHYS);
+    assert_int_equal(e.status, DRAWBAR_EPHYS);
+    assert_string_equal(e.key, key);
+    assert_true(e.message[0] != '\0');
+}
+
+static void test_point_check(void **state)
+{
+    (void)state;
+    drawbar_tractor t;
+    drawbar_soil s;
+    drawbar_point p, q;
+    drawbar_error e;
+    assert_int_equal(drawbar_tractor_preset_get("standard", &t), DRAWBAR_OK);
+    assert_int_equal(drawbar_soil_preset_get("lete-sand", &s), DRAWBAR_OK);
+    drawbar_solver *ws = drawbar_solver_alloc(NULL);
+    assert_non_null(ws);
+    assert_int_equal(drawbar_solve(ws, &t, &s, &s, 27.5e3, NULL, &p), DRAWBAR_OK);
+    assert_int_equal(drawbar_point_check(&t, &p, 1e-10, &e), DRAWBAR_OK);
+    assert_int_equal(e.status, DRAWBAR_OK);
+    assert_null(check_point(ws, &t, &s, &s, &p).what);
+    q = p; q.eta_M = NAN;
+    expect_ephys(&t, &q, "eta_M");
+    q = p; q.s_f = -1.5;
+    expect_ephys(&t, &q, "s_f");
+    q = p; q.s_r += 1e-3; /* off the lead relation (2.8) */
+    expect_ephys(&t, &q, "s_r");
+    q = p; q.V_r = -1.0; q.V_f = t.W + 1.0;
+    expect_ephys(&t, &q, "V_r");
+    q = p; q.V_f += 1.0; /* the loads no longer add up to W */
+    expect_ephys(&t, &q, "V_f");
+    q = p; q.M_r *= 0.1; /* the rear axle would give out more than it takes */
+    expect_ephys(&t, &q, "M_r");
+    q = p; q.eta_T *= 1.01; /* no longer eta_tr eta_S eta_M */
+    expect_ephys(&t, &q, "eta_T");
+    assert_int_equal(drawbar_point_check(NULL, &p, 1e-10, &e), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_point_check(&t, NULL, 1e-10, &e), DRAWBAR_EINVAL);
+    assert_int_equal(drawbar_point_check(&t, &p, 0.0, &e), DRAWBAR_EINVAL);
+    assert_string_equal(e.key, "tol");
+    assert_int_equal(drawbar_point_check(&t, &p, 1e-10, NULL), DRAWBAR_OK);
+    /* the example: 127 t at 0.167 W, both slips negative */
+    t.W = 1.24924e6;
+    assert_int_equal(drawbar_solve(ws, &t, &s, &s, 0.167 * t.W, NULL, &p), DRAWBAR_EPHYS);
+    const drawbar_error *se = drawbar_solver_error(ws);
+    assert_int_equal(se->status, DRAWBAR_EPHYS);
+    assert_string_equal(se->key, "F_DP");
+    assert_non_null(strstr(se->message, "no axle slipping"));
+    assert_true(p.s_f < 0.0 && p.s_r < 0.0 && p.eta_S > 1.0);
+    expect_ephys(&t, &p, "F_DP");
+    assert_string_equal(check_point(ws, &t, &s, &s, &p).what,
+                        "positive pull with no axle slipping");
+    drawbar_solver_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_point_check),
         cmocka_unit_test(test_every_success_is_physical),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
