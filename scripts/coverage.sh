@@ -21,7 +21,7 @@ cmake --build "$build" -j"$(nproc)" >/dev/null
 lcov --quiet --zerocounters --directory "$build"
 # the tests in parallel (each writes its own temporary files; libgcov
 # merges concurrent updates of a .gcda file under a lock)
-DRAWBAR_DOMAIN_POINTS=${DRAWBAR_DOMAIN_POINTS:-20000} \
+DRAWBAR_DOMAIN_POINTS=${DRAWBAR_DOMAIN_POINTS:-20000} DRAWBAR_INVARIANT_POINTS=${DRAWBAR_INVARIANT_POINTS:-20000} \
     ctest --test-dir "$build" -j"$(nproc)" >/dev/null ||
     echo "coverage: WARNING: some tests failed (ctest --test-dir $build); coverage of what ran:" >&2
 lcov --quiet --capture --directory "$build" --rc lcov_branch_coverage=1 \

@@ -28,6 +28,9 @@ const char *drawbar_strerror(int status)
                "renamed or removed";
     case DRAWBAR_EBUSY:
         return "busy: the output folder is in use by another drawbar run";
+    case DRAWBAR_EPHYS:
+        return "no physical operating point: the equilibrium found violates "
+               "a physical invariant (energy, loads, slips or efficiencies)";
     default:
         return "unknown status";
     }
