@@ -5,9 +5,10 @@
  * them (drawbar_calib_validate), print the report and write DIR/soil.ini,
  * DIR/fit.csv, DIR/validation.csv and three figures per test.
  *
- * Every input is checked before anything is written; the output files are
- * written under temporary names and renamed only when all of them are
- * complete (cli_outfile), so bad input never leaves a file behind.
+ * Every input is checked before anything is written; the files of --out
+ * DIR are one output set (drawbar_outset: staged, committed together with
+ * a manifest, the previous run's other files removed, the folder locked
+ * against a second run), so a failure or a signal leaves DIR as it was.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "cmd_calibrate.h"
@@ -21,7 +22,7 @@
 #include <sys/types.h>
 
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "plot.h"
 #include "plot_calibration.h"
 #include "testdata.h"
@@ -966,75 +967,26 @@ static int write_validation_csv(const run *R, FILE *f)
     return ferror(f) ? -1 : 0;
 }
 
-/* The output files of a run, committed together at the end. */
-typedef struct {
-    cli_outfile *files;
-    int n, cap;
-} outset;
-
-static cli_outfile *outset_add(outset *s)
+/* Open name as the next stream of the set; NULL with err on failure. */
+static FILE *open_in_set(drawbar_outset *set, const char *name, char *err,
+                         size_t errlen)
 {
-    if (s->n == s->cap) {
-        int cap = s->cap ? 2 * s->cap : 8;
-        cli_outfile *f = realloc(s->files, (size_t)cap * sizeof *f);
-        if (!f)
-            return NULL;
-        s->files = f;
-        s->cap = cap;
-    }
-    memset(&s->files[s->n], 0, sizeof s->files[0]);
-    return &s->files[s->n++];
-}
-
-static void outset_abort(outset *s)
-{
-    for (int i = 0; i < s->n; i++)
-        cli_outfile_abort(&s->files[i]);
-    free(s->files);
-    memset(s, 0, sizeof *s);
-}
-
-static int make_dir(const char *dir)
-{
-    struct stat st;
-    if (stat(dir, &st) == 0) {
-        if (!S_ISDIR(st.st_mode)) {
-            cli_error_msg("--out %s: exists and is not a directory", dir);
-            return CLI_EXIT_WRITE;
-        }
-        return 0;
-    }
-    if (mkdir(dir, 0777) != 0) {
-        cli_error_msg("--out %s: cannot create the directory: %s", dir,
-                      strerror(errno));
-        return CLI_EXIT_WRITE;
-    }
-    return 0;
-}
-
-/* Open path as the next file of the set; NULL with err on failure. */
-static cli_outfile *open_in_set(outset *set, const char *path, int mode,
-                                char *err, size_t errlen)
-{
-    cli_outfile *o = outset_add(set);
-    if (!o) {
-        snprintf(err, errlen, "out of memory");
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    FILE *f = NULL;
+    if (drawbar_outset_fopen(set, name, &f, &e) != DRAWBAR_OK) {
+        snprintf(err, errlen, "%s", e.message);
         return NULL;
     }
-    if (cli_outfile_open(o, path, mode, err, errlen) != 0)
-        return NULL;
-    return o;
+    return f;
 }
 
 /* soil.ini and fit.csv (calibrate only), validation.csv. */
-static int write_tables(const run *R, outset *set, char *err, size_t errlen)
+static int write_tables(const run *R, drawbar_outset *set, char *err,
+                        size_t errlen)
 {
-    const char *dir = R->o.out;
-    char path[CLI_OUTFILE_PATH_MAX];
-    cli_outfile *o;
+    FILE *f;
     if (!R->o.validate) {
-        snprintf(path, sizeof path, "%s/soil.ini", dir);
-        if (!(o = open_in_set(set, path, CLI_OUTFILE_STREAM, err, errlen)))
+        if (!(f = open_in_set(set, "soil.ini", err, errlen)))
             return -1;
         drawbar_soil_preset pre;
         memset(&pre, 0, sizeof pre);
@@ -1045,19 +997,17 @@ static int write_tables(const run *R, outset *set, char *err, size_t errlen)
         pre.source = "drawbar calibrate (MODEL.md section 8)";
         pre.eta_tr = R->kind == DRAWBAR_CALIB_TRACTOR ? R->res.eta_tr : 0.0;
         pre.soil = R->res.soil;
-        if (drawbar_soil_write(o->f, &R->res.soil, &pre, NULL) != DRAWBAR_OK) {
-            snprintf(err, errlen, "cannot write '%s'", path);
+        if (drawbar_soil_write(f, &R->res.soil, &pre, NULL) != DRAWBAR_OK) {
+            snprintf(err, errlen, "cannot write '%s/soil.ini'", R->o.out);
             return -1;
         }
-        snprintf(path, sizeof path, "%s/fit.csv", dir);
-        if (!(o = open_in_set(set, path, CLI_OUTFILE_STREAM, err, errlen)))
+        if (!(f = open_in_set(set, "fit.csv", err, errlen)))
             return -1;
-        write_fit_csv(R, o->f);
+        write_fit_csv(R, f);
     }
-    snprintf(path, sizeof path, "%s/validation.csv", dir);
-    if (!(o = open_in_set(set, path, CLI_OUTFILE_STREAM, err, errlen)))
+    if (!(f = open_in_set(set, "validation.csv", err, errlen)))
         return -1;
-    write_validation_csv(R, o->f);
+    write_validation_csv(R, f);
     return 0;
 }
 
@@ -1115,7 +1065,7 @@ static void test_title(const run *R, int t, char *title, size_t len)
 
 /* The three figures of test t. */
 static int plot_test(const run *R, drawbar_solver *ws, int t, double *xb,
-                     outset *set, char *err, size_t errlen)
+                     drawbar_outset *set, char *err, size_t errlen)
 {
     static const char *const figname[3] = {"curve", "parity", "residuals"};
     size_t n = 0;
@@ -1131,16 +1081,23 @@ static int plot_test(const run *R, drawbar_solver *ws, int t, double *xb,
     }
     cli_calib_panel panels[6];
     int np = test_panels(R, ws, t, n, xb, mm, panels);
-    char title[1024], probe[32], path[CLI_OUTFILE_PATH_MAX];
+    char title[1024], probe[32], path[DRAWBAR_OUTPUT_PATH_MAX];
     test_title(R, t, title, sizeof title);
     snprintf(probe, sizeof probe, "x.%s", R->o.plot_format);
     const char *dev = cli_plot_device(probe);
     int fail = 0;
     for (int fig = 0; fig < 3 && !fail; fig++) {
-        snprintf(path, sizeof path, "%s/%s_%s.%s", R->o.out, R->ids[t],
-                 figname[fig], R->o.plot_format);
-        cli_outfile *o = open_in_set(set, path, CLI_OUTFILE_NAME, err, errlen);
-        fail = !o || cli_plot_calibration(o->write_path, dev, fig, panels, np,
+        char name[DRAWBAR_OUTSET_NAME_MAX + 1];
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        snprintf(name, sizeof name, "%s_%s.%s", R->ids[t], figname[fig],
+                 R->o.plot_format);
+        if (drawbar_outset_path(set, name, path, sizeof path, &e)
+            != DRAWBAR_OK) {
+            snprintf(err, errlen, "%s", e.message);
+            fail = 1;
+            break;
+        }
+        fail = cli_plot_calibration(path, dev, fig, panels, np,
                                           R->kind == DRAWBAR_CALIB_TRACTOR
                                               ? "pull over weight  F#dDP#u/W  [-]"
                                               : "slip  s  [-]",
@@ -1150,7 +1107,8 @@ static int plot_test(const run *R, drawbar_solver *ws, int t, double *xb,
     return fail ? -1 : 0;
 }
 
-static int plot_tests(const run *R, outset *set, char *err, size_t errlen)
+static int plot_tests(const run *R, drawbar_outset *set, char *err,
+                      size_t errlen)
 {
     drawbar_solver *ws = drawbar_solver_alloc(NULL);
     double *xb = malloc((R->d.n + 1) * sizeof *xb);
@@ -1164,24 +1122,22 @@ static int plot_tests(const run *R, outset *set, char *err, size_t errlen)
     return fail ? -1 : 0;
 }
 
-static int write_outputs(const run *R)
+/* Every file of --out DIR as one output set (drawbar_output.h): on any
+ * failure, or SIGINT/SIGTERM, DIR is left as it was. */
+static int write_outputs(const run *R, int argc, char **argv)
 {
-    int rc = make_dir(R->o.out);
-    if (rc)
-        return rc;
-    outset set = {0};
-    char err[CLI_OUTFILE_PATH_MAX + 256];
-    int fail = write_tables(R, &set, err, sizeof err) != 0
-               || (!R->o.no_plots && plot_tests(R, &set, err, sizeof err) != 0);
-    for (int i = 0; i < set.n && !fail; i++)
-        fail = cli_outfile_commit(&set.files[i], err, sizeof err) != 0;
-    if (fail) {
-        cli_error_msg("%s", err);
-        outset_abort(&set);
+    drawbar_outset *set = NULL;
+    if (cli_set_begin(&set, R->o.out, argc, argv) != 0)
         return CLI_EXIT_WRITE;
+    char err[DRAWBAR_OUTPUT_PATH_MAX + 256];
+    int fail = cli_set_note(set, "data", R->d.path) != 0;
+    if (!fail && (write_tables(R, set, err, sizeof err) != 0
+                  || (!R->o.no_plots
+                      && plot_tests(R, set, err, sizeof err) != 0))) {
+        cli_error_msg("%s", err);
+        fail = 1;
     }
-    free(set.files);
-    return CLI_EXIT_OK;
+    return cli_set_finish(set, fail ? CLI_EXIT_WRITE : CLI_EXIT_OK);
 }
 
 static void run_free(run *R)
@@ -1225,7 +1181,7 @@ int cli_calibrate_run(int argc, char **argv, int validate, FILE *out)
         }
     }
     if (rc == CLI_EXIT_OK && R->o.out)
-        rc = write_outputs(R);
+        rc = write_outputs(R, argc, argv);
     if (rc == CLI_EXIT_OK && out) {
         report(R, out);
         if (R->o.out)

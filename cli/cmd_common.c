@@ -421,15 +421,123 @@ void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
                  s->tractor_arg, s->soil_front_name, s->soil_rear_name);
 }
 
-int cli_output_finish(cli_outfile *o, int status)
+int cli_output_finish(drawbar_outfile *o, int status)
 {
     char err[512];
     if (status != CLI_EXIT_OK) {
-        cli_outfile_abort(o);
+        drawbar_outfile_abort(o);
         return status;
     }
-    if (cli_outfile_commit(o, err, sizeof err) != 0) {
+    if (cli_out_commit(o, err, sizeof err) != 0) {
         cli_error_msg("%s", err);
+        return CLI_EXIT_WRITE;
+    }
+    return status;
+}
+
+/* ---- output files and sets ------------------------------------------------ */
+
+drawbar_outset *volatile cli_active_set;
+volatile sig_atomic_t cli_pending_signal;
+
+static int copy_err(const drawbar_error *e, char *err, size_t errlen)
+{
+    const char *m = e->message[0] ? e->message : "cannot write the output";
+    if (err && errlen) {
+        size_t n = strlen(m);
+        if (n >= errlen)
+            n = errlen - 1;
+        memcpy(err, m, n);
+        err[n] = '\0';
+    }
+    return -1;
+}
+
+int cli_out_open(drawbar_outfile *o, const char *path, int mode, char *err,
+                 size_t errlen)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_outfile_open(o, path, mode, &e) != DRAWBAR_OK)
+        return copy_err(&e, err, errlen);
+    return 0;
+}
+
+int cli_out_commit(drawbar_outfile *o, char *err, size_t errlen)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_outfile_commit(o, &e) != DRAWBAR_OK)
+        return copy_err(&e, err, errlen);
+    return 0;
+}
+
+int cli_set_note(drawbar_outset *set, const char *key, const char *value)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_outset_note(set, key, value, &e) != DRAWBAR_OK) {
+        cli_error_msg("%s", e.message);
+        return -1;
+    }
+    return 0;
+}
+
+/* The command line as one text: "drawbar ARGV0 ARGV1 ...". */
+static char *command_line(int argc, char **argv)
+{
+    size_t len = sizeof "drawbar";
+    for (int i = 0; i < argc; i++)
+        len += strlen(argv[i]) + 1;
+    char *s = malloc(len);
+    if (!s)
+        return NULL;
+    strcpy(s, "drawbar");
+    for (int i = 0; i < argc; i++) {
+        strcat(s, " ");
+        strcat(s, argv[i]);
+    }
+    return s;
+}
+
+int cli_set_begin(drawbar_outset **set, const char *dir, int argc,
+                  char **argv)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_outset_begin(set, dir, 0, &e) != DRAWBAR_OK) {
+        cli_error_msg("%s", e.message);
+        return -1;
+    }
+    cli_active_set = *set;
+    char *cmd = command_line(argc, argv);
+    int bad = !cmd || cli_set_note(*set, "command", cmd) != 0;
+    free(cmd);
+    for (int i = 0; i < argc && !bad; i++)
+        bad = cli_set_note(*set, "arg", argv[i]) != 0;
+    if (bad) {
+        cli_set_finish(*set, CLI_EXIT_WRITE);
+        *set = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+int cli_set_finish(drawbar_outset *set, int status)
+{
+    if (!set)
+        return status;
+    if (status != CLI_EXIT_OK) {
+        drawbar_outset_abort(set);
+        cli_active_set = NULL;
+        return status;
+    }
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    int rc = drawbar_outset_commit(set, &e);
+    cli_active_set = NULL;
+    if (cli_pending_signal) {
+        int sig = cli_pending_signal;
+        signal(sig, SIG_DFL);
+        raise(sig);
+    }
+    if (rc != DRAWBAR_OK) {
+        cli_error_msg("%s", e.message);
         return CLI_EXIT_WRITE;
     }
     return status;

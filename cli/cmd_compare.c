@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "output.h"
 #include "plot.h"
 #include "plot_compare.h"
@@ -457,9 +457,9 @@ static int plot_models(const compare_cmd *C)
 static int output_compare(compare_cmd *C)
 {
     char err[512];
-    cli_outfile o;
+    drawbar_outfile o;
     if (C->output_arg) {
-        if (cli_outfile_open(&o, C->output_arg, CLI_OUTFILE_STREAM, err,
+        if (cli_out_open(&o, C->output_arg, DRAWBAR_OUTFILE_STREAM, err,
                              sizeof err) != 0) {
             cli_error_msg("%s", err);
             return CLI_EXIT_WRITE;

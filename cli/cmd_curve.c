@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "output.h"
 #include "plot.h"
 
@@ -149,9 +149,9 @@ static int plot_curve(const curve_run *R)
 static int write_curve(const curve_run *R)
 {
     char err[512];
-    cli_outfile o;
+    drawbar_outfile o;
     if (R->output_arg) {
-        if (cli_outfile_open(&o, R->output_arg, CLI_OUTFILE_STREAM, err,
+        if (cli_out_open(&o, R->output_arg, DRAWBAR_OUTFILE_STREAM, err,
                              sizeof err) != 0) {
             cli_error_msg("%s", err);
             return CLI_EXIT_WRITE;

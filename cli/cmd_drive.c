@@ -20,7 +20,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "output.h"
 #include "plot.h"
 #include "plot_field.h"

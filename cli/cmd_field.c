@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "output.h"
 #include "plot.h"
 #include "plot_field.h"
@@ -781,25 +781,15 @@ static int output_field(field_run *R)
                    &R->gb, &R->spec, R->spec.implement, R->objective,
                    R->best_arg != NULL, R->one >= 0, R->lim.F_DP};
     char err[512];
-    cli_outfile o;
-    if (R->output_arg && cli_outfile_open(&o, R->output_arg, CLI_OUTFILE_STREAM,
+    drawbar_outfile o;
+    if (R->output_arg && cli_out_open(&o, R->output_arg, DRAWBAR_OUTFILE_STREAM,
                                           err, sizeof err) != 0) {
         cli_error_msg("%s", err);
         return CLI_EXIT_WRITE;
     }
     write_field(R->output_arg ? o.f : stdout, R, &c);
     int status = CLI_EXIT_OK;
-    if (R->output_arg && cli_outfile_commit(&o, err, sizeof err) != 0) {
-        cli_error_msg("%s", err);
-        status = CLI_EXIT_WRITE;
-    }
-    if (R->plot_arg && status == CLI_EXIT_OK
-        && draw_chart(R->plot_arg, &c, &R->setup, R->pts, R->best, err,
-                      sizeof err) != 0) {
-        cli_error_msg("%s", err);
-        status = CLI_EXIT_WRITE;
-    }
-    if (status == CLI_EXIT_OK && R->best < 0) {
+    if (R->best < 0) {
         if (R->one >= 0) {
             char why_msg[256];
             why_str(why_msg, sizeof why_msg, &c, &R->pts[R->one]);
@@ -810,6 +800,16 @@ static int output_field(field_run *R)
         }
         status = CLI_EXIT_NOEQUIL;
     }
+    if (R->plot_arg && status == CLI_EXIT_OK
+        && draw_chart(R->plot_arg, &c, &R->setup, R->pts, R->best, err,
+                      sizeof err) != 0) {
+        cli_error_msg("%s", err);
+        status = CLI_EXIT_WRITE;
+    }
+    /* --output is replaced only by a run that succeeded (and after the
+     * chart): a failed run leaves an existing file as it was */
+    if (R->output_arg)
+        status = cli_output_finish(&o, status);
     return status;
 }
 

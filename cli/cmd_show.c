@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 
 static const char show_usage[] =
     "Usage: drawbar show tractor NAME|FILE [--set KEY=VALUE ...] [--output FILE]\n"
@@ -139,11 +139,11 @@ int cmd_show(int argc, char **argv)
         return CLI_EXIT_USAGE;
     }
 
-    cli_outfile o;
+    drawbar_outfile o;
     char werr[512];
     FILE *f = stdout;
     if (output_arg) {
-        if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, werr,
+        if (cli_out_open(&o, output_arg, DRAWBAR_OUTFILE_STREAM, werr,
                              sizeof werr) != 0) {
             cli_error_msg("%s", werr);
             return CLI_EXIT_WRITE;
@@ -166,11 +166,11 @@ int cmd_show(int argc, char **argv)
                                 : cli_find_soil_preset(name), NULL);
     if (output_arg) {
         if (rc != 0) {
-            cli_outfile_abort(&o);
+            drawbar_outfile_abort(&o);
             cli_error_msg("cannot write '%s'", output_arg);
             return CLI_EXIT_WRITE;
         }
-        if (cli_outfile_commit(&o, werr, sizeof werr) != 0) {
+        if (cli_out_commit(&o, werr, sizeof werr) != 0) {
             cli_error_msg("%s", werr);
             return CLI_EXIT_WRITE;
         }

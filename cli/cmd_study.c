@@ -8,7 +8,11 @@
  * With no arguments it reproduces the thesis: tractor "standard" on
  * "lete-sand", F_DP = 27.5 kN, K_M, B, K_W, L, h on 8 levels.
  *
- * Files written into --out DIR (each atomically, outfile.h):
+ * Files written into --out DIR, one output set (drawbar_output.h): staged,
+ * committed together with DIR/manifest.txt only when the whole study
+ * succeeded (a failure, SIGINT or SIGTERM leaves DIR as it was), files of
+ * an earlier run that this one did not write removed, DIR locked against a
+ * second run:
  *   sweep.csv        varied parameters, the solve columns, status
  *   sensitivity.csv  efficiency,parameter,cos_min,cos_median,cos_max,
  *                    influence,rank
@@ -31,7 +35,7 @@
 
 #include "cmd_study.h"
 #include "commands.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "output.h"
 #include "plot.h"
 #include "plot_study.h"
@@ -235,28 +239,33 @@ static const char *status_token(int status)
     }
 }
 
+/* The output folder: one output set (drawbar_output.h), committed only
+ * when the whole study succeeded. */
 typedef struct {
     const char *dir;
-    char err[1024];
+    drawbar_outset *set;
+    char err[DRAWBAR_OUTPUT_PATH_MAX + 256];
     int nfiles;
     char files[16][64];
 } outdir;
 
-static int join(char *out, size_t len, const char *dir, const char *name)
+static void set_err(outdir *od, const drawbar_error *e)
 {
-    int n = snprintf(out, len, "%s/%s", dir, name);
-    return (n < 0 || (size_t)n >= len) ? -1 : 0;
+    size_t n = strlen(e->message);
+    if (n >= sizeof od->err)
+        n = sizeof od->err - 1;
+    memcpy(od->err, e->message, n);
+    od->err[n] = '\0';
 }
 
-static int open_out(outdir *od, const char *name, cli_outfile *o)
+static int open_out(outdir *od, const char *name, FILE **f)
 {
-    char path[CLI_OUTFILE_PATH_MAX];
-    if (join(path, sizeof path, od->dir, name) != 0) {
-        snprintf(od->err, sizeof od->err, "output path too long");
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_outset_fopen(od->set, name, f, &e) != DRAWBAR_OK) {
+        set_err(od, &e);
         return -1;
     }
-    return cli_outfile_open(o, path, CLI_OUTFILE_STREAM, od->err,
-                            sizeof od->err);
+    return 0;
 }
 
 /* Note a file written into the directory, for the summary. */
@@ -266,10 +275,13 @@ static void add_file(outdir *od, const char *name)
         snprintf(od->files[od->nfiles++], sizeof od->files[0], "%s", name);
 }
 
-static int commit_out(outdir *od, const char *name, cli_outfile *o)
+static int commit_out(outdir *od, const char *name, FILE *f)
 {
-    if (cli_outfile_commit(o, od->err, sizeof od->err) != 0)
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_outset_fclose(od->set, f, &e) != DRAWBAR_OK) {
+        set_err(od, &e);
         return -1;
+    }
     add_file(od, name);
     return 0;
 }
@@ -356,84 +368,83 @@ static int sweep_header(FILE *f, const drawbar_study_spec *spec)
 static int write_sweep(outdir *od, const drawbar_study_spec *spec,
                        const drawbar_study_result *res)
 {
-    cli_outfile o;
-    if (open_out(od, "sweep.csv", &o) != 0)
+    FILE *f;
+    if (open_out(od, "sweep.csv", &f) != 0)
         return -1;
     sweep_job j;
     memset(&j, 0, sizeof j);
     j.spec = spec;
     j.res = res;
-    int fail = sweep_header(o.f, spec) != 0;
+    int fail = sweep_header(f, spec) != 0;
     if (!fail)
         drawbar_parallel_tasks(SWEEP_CHUNKS, spec->threads, sweep_chunk, &j);
     for (int c = 0; c < SWEEP_CHUNKS; c++) {
         fail = fail || j.fail[c];
         if (!fail && j.mem[c])
-            fwrite(j.mem[c], 1, j.memlen[c], o.f);
+            fwrite(j.mem[c], 1, j.memlen[c], f);
         free(j.mem[c]);
     }
-    if (fail) {
-        cli_outfile_abort(&o);
+    if (fail) { /* the set is aborted: f goes with it */
         snprintf(od->err, sizeof od->err, "out of memory");
         return -1;
     }
-    return commit_out(od, "sweep.csv", &o);
+    return commit_out(od, "sweep.csv", f);
 }
 
 static int write_sensitivity(outdir *od, const drawbar_study_spec *spec,
                              const drawbar_cosine_summary *cs)
 {
-    cli_outfile o;
-    if (open_out(od, "sensitivity.csv", &o) != 0)
+    FILE *f;
+    if (open_out(od, "sensitivity.csv", &f) != 0)
         return -1;
     fputs("efficiency,parameter,cos_min,cos_median,cos_max,influence,rank\n",
-          o.f);
+          f);
     int np = spec->nparams;
     for (int e = 0; e < 3; e++)
         for (int k = 0; k < np; k++) {
             const drawbar_cosine_summary *s = &cs[e * np + k];
-            fprintf(o.f, "%s,%s,%.10g,%.10g,%.10g,%.10g,%d\n", eff_names[e],
+            fprintf(f, "%s,%s,%.10g,%.10g,%.10g,%.10g,%d\n", eff_names[e],
                     spec->params[k].name, s->cos_min, s->cos_median,
                     s->cos_max, s->influence, s->rank);
         }
-    return commit_out(od, "sensitivity.csv", &o);
+    return commit_out(od, "sensitivity.csv", f);
 }
 
 static int write_regression(outdir *od, const drawbar_study_regression *rg)
 {
-    cli_outfile o;
-    if (open_out(od, "regression.csv", &o) != 0)
+    FILE *f;
+    if (open_out(od, "regression.csv", &f) != 0)
         return -1;
-    fputs("efficiency,a1,a2,a3,a4,a5,a6,a7,a8,a9,R2\n", o.f);
+    fputs("efficiency,a1,a2,a3,a4,a5,a6,a7,a8,a9,R2\n", f);
     for (int e = 0; e < 3; e++) {
-        fprintf(o.f, "%s", eff_names[e]);
+        fprintf(f, "%s", eff_names[e]);
         for (int j = 0; j < 9; j++)
-            fprintf(o.f, ",%.12g", rg->a[e][j]);
-        fprintf(o.f, ",%.10g\n", rg->R2[e]);
+            fprintf(f, ",%.12g", rg->a[e][j]);
+        fprintf(f, ",%.10g\n", rg->R2[e]);
     }
-    return commit_out(od, "regression.csv", &o);
+    return commit_out(od, "regression.csv", f);
 }
 
 static int write_kmopt(outdir *od, const char *const reg[3],
                        const drawbar_study_optimum *opt)
 {
-    cli_outfile o;
-    if (open_out(od, "kmopt.csv", &o) != 0)
+    FILE *f;
+    if (open_out(od, "kmopt.csv", &f) != 0)
         return -1;
-    fprintf(o.f, "%s,%s,%s_opt_regression,%s_opt_model,eta_T_opt_model\n",
+    fprintf(f, "%s,%s,%s_opt_regression,%s_opt_model,eta_T_opt_model\n",
             reg[2], reg[1], reg[0], reg[0]);
     for (size_t i = 0; i < opt->nc; i++)
         for (size_t j = 0; j < opt->nb; j++) {
             size_t q = i * opt->nb + j;
-            fprintf(o.f, "%.10g,%.10g,%.10g,", opt->C[i], opt->B[j],
+            fprintf(f, "%.10g,%.10g,%.10g,", opt->C[i], opt->B[j],
                     opt->x_regression[q]);
             if (opt->status[q] == DRAWBAR_OK)
-                fprintf(o.f, "%.10g,%.10g\n", opt->x_model[q],
+                fprintf(f, "%.10g,%.10g\n", opt->x_model[q],
                         opt->eta_model[q]);
             else
-                fputs(",\n", o.f);
+                fputs(",\n", f);
         }
-    return commit_out(od, "kmopt.csv", &o);
+    return commit_out(od, "kmopt.csv", f);
 }
 
 /* ---- the study ----------------------------------------------------------- */
@@ -656,16 +667,6 @@ static int prepare_output(study *S)
 {
     outdir *od = &S->od;
     od->dir = S->sa.out_arg ? S->sa.out_arg : "study";
-    if (mkdir(od->dir, 0777) != 0 && errno != EEXIST) {
-        cli_error_msg("cannot create the directory '%s': %s", od->dir,
-                      strerror(errno));
-        return CLI_EXIT_WRITE;
-    }
-    struct stat st;
-    if (stat(od->dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        cli_error_msg("'%s' is not a directory", od->dir);
-        return CLI_EXIT_WRITE;
-    }
     if (!S->sa.no_plots) {
         char probe[64];
         snprintf(probe, sizeof probe, "x.%s", S->ext);
@@ -675,6 +676,9 @@ static int prepare_output(study *S)
             return CLI_EXIT_USAGE;
         }
     }
+    /* last: the folder is locked from here until the commit or abort */
+    if (cli_set_begin(&od->set, od->dir, S->a.argc, S->a.argv) != 0)
+        return CLI_EXIT_WRITE;
     return -1;
 }
 
@@ -763,18 +767,32 @@ static int study_optimum(study *S)
     return CLI_EXIT_OK;
 }
 
-/* The path of figure BASE.EXT in the output directory into path and name. */
-static void figure_path(const study *S, const char *base, char *name,
-                        size_t nlen, char *path, size_t plen)
+/* Figure BASE.EXT of the set: its name, and into path its staging path
+ * for PLplot.  0, or -1 with the message in perr. */
+static int figure_path(study *S, const char *base, char *name, size_t nlen,
+                       char *path, size_t plen, char *perr, size_t errlen)
 {
-    int n = snprintf(name, nlen, "%s.%s", base, S->ext);
-    if (n < 0 || (size_t)n >= nlen || join(path, plen, S->od.dir, name) != 0)
-        path[0] = '\0'; /* cannot happen: the names are short */
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    size_t nb = strlen(base), ne = strlen(S->ext);
+    if (nb + ne + 2 > nlen)
+        return -1; /* cannot happen: the names are short */
+    memcpy(name, base, nb);
+    name[nb] = '.';
+    memcpy(name + nb + 1, S->ext, ne + 1);
+    if (drawbar_outset_path(S->od.set, name, path, plen, &e) != DRAWBAR_OK) {
+        size_t n = strlen(e.message);
+        if (n >= errlen)
+            n = errlen - 1;
+        memcpy(perr, e.message, n);
+        perr[n] = '\0';
+        return -1;
+    }
+    return 0;
 }
 
 static int plot_surfaces(study *S, char *perr, size_t errlen)
 {
-    char path[CLI_OUTFILE_PATH_MAX], name[64], base[64];
+    char path[DRAWBAR_OUTPUT_PATH_MAX], name[64], base[64];
     const drawbar_study_param *pA = &S->spec.params[S->reg_k[0]];
     const drawbar_study_param *pB = &S->spec.params[S->reg_k[1]];
     const drawbar_study_param *pC = &S->spec.params[S->reg_k[2]];
@@ -784,8 +802,9 @@ static int plot_surfaces(study *S, char *perr, size_t errlen)
     drawbar_study_linspace(pC, ncl, cl);
     for (int e = 0; e < 3; e++) {
         snprintf(base, sizeof base, "surface_%s", eff_names[e]);
-        figure_path(S, base, name, sizeof name, path, sizeof path);
-        if (cli_plot_surface(path, eff_labels[e], S->rg.a[e], S->rg.a[0],
+        if (figure_path(S, base, name, sizeof name, path, sizeof path, perr,
+                        errlen) != 0
+            || cli_plot_surface(path, eff_labels[e], S->rg.a[e], S->rg.a[0],
                              S->reg, pA->min, pA->max, pB->min, pB->max, cl,
                              ncl, S->title, perr, errlen))
             return -1;
@@ -796,8 +815,10 @@ static int plot_surfaces(study *S, char *perr, size_t errlen)
 
 static int plot_scatter(study *S, char *perr, size_t errlen)
 {
-    char path[CLI_OUTFILE_PATH_MAX], name[64];
-    figure_path(S, "scatter", name, sizeof name, path, sizeof path);
+    char path[DRAWBAR_OUTPUT_PATH_MAX], name[64];
+    if (figure_path(S, "scatter", name, sizeof name, path, sizeof path, perr,
+                    errlen) != 0)
+        return -1;
     const drawbar_study_regression *rg = &S->rg;
     const double *mm[3] = {rg->eta[0], rg->eta[1], rg->eta[2]};
     const double *ff[3] = {rg->fit[0], rg->fit[1], rg->fit[2]};
@@ -811,14 +832,15 @@ static int plot_scatter(study *S, char *perr, size_t errlen)
 
 static int study_figures(study *S)
 {
-    char path[CLI_OUTFILE_PATH_MAX], name[64], perr[1024];
+    char path[DRAWBAR_OUTPUT_PATH_MAX], name[64], perr[1024];
     const char *names[DRAWBAR_STUDY_MAX_PARAMS];
     for (int k = 0; k < S->spec.nparams; k++)
         names[k] = S->spec.params[k].name;
     int bad = 0;
     if (S->have_cos) {
-        figure_path(S, "cosines", name, sizeof name, path, sizeof path);
-        bad = cli_plot_cosines(path, names, S->spec.nparams, S->cs, S->title,
+        bad = figure_path(S, "cosines", name, sizeof name, path, sizeof path,
+                          perr, sizeof perr) != 0
+              || cli_plot_cosines(path, names, S->spec.nparams, S->cs, S->title,
                                perr, sizeof perr) != 0;
         if (!bad)
             add_file(&S->od, name);
@@ -972,6 +994,11 @@ int cli_study_run(int argc, char **argv, FILE *out)
     int status = study_prepare(S, argc, argv);
     if (status < 0) {
         status = study_execute(S);
+        /* all or nothing: a failed study leaves the folder as it was */
+        status = cli_set_finish(S->od.set, status);
+        S->od.set = NULL;
+        if (status != CLI_EXIT_OK)
+            S->od.nfiles = 0;
         S->t_end = now_seconds();
         if (S->finished && out && !S->sa.quiet)
             study_summary(out, S);

@@ -11,7 +11,9 @@
 #include "args.h"
 #include "drawbar.h"
 #include "drawbar_io.h"
-#include "outfile.h"
+#include "drawbar_output.h"
+
+#include <signal.h>
 
 /* drawbar solve: one operating point (cmd_solve.c). */
 int cmd_solve(int argc, char **argv);
@@ -148,11 +150,45 @@ int cli_parse_pull(const char *text, double W, double *F, char *err,
 void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
                      size_t n);
 
-/* Finish an output file opened with cli_outfile_open: commit it when status
+/* ---------------------------------------------------------------------- */
+/* Output files and output sets (the library's writers, drawbar_output.h) */
+/* ---------------------------------------------------------------------- */
+
+/* drawbar_outfile_open / _commit with the message copied into err (size
+ * errlen); 0 or -1.  A failure of either is CLI_EXIT_WRITE. */
+int cli_out_open(drawbar_outfile *o, const char *path, int mode, char *err,
+                 size_t errlen);
+int cli_out_commit(drawbar_outfile *o, char *err, size_t errlen);
+
+/* The output set being written, for the SIGINT/SIGTERM handler of main.c
+ * (NULL when none), and a signal that arrived during its commit, to be
+ * re-raised once the set is whole. */
+extern drawbar_outset *volatile cli_active_set;
+extern volatile sig_atomic_t cli_pending_signal;
+
+/*
+ * Start the output set of a run into dir (drawbar_outset_begin without
+ * waiting: a folder another run holds fails with the library's lock
+ * message) and note the command line ("command", and one "arg" per
+ * argument, argv[0] being the subcommand) in its manifest; the version is
+ * the manifest's own.  The set becomes cli_active_set.  Returns 0, or -1
+ * after printing why (exit with CLI_EXIT_WRITE).
+ */
+int cli_set_begin(drawbar_outset **set, const char *dir, int argc,
+                  char **argv);
+/* Add "key = value" to the manifest; 0 or -1 after printing why. */
+int cli_set_note(drawbar_outset *set, const char *key, const char *value);
+/* Commit the set when status is CLI_EXIT_OK (a failed commit prints why
+ * and gives CLI_EXIT_WRITE), otherwise abort it: the folder is then as it
+ * was.  Clears cli_active_set and re-raises a signal that arrived during
+ * the commit.  Returns the status to exit with; NULL set: status. */
+int cli_set_finish(drawbar_outset *set, int status);
+
+/* Finish an output file opened with cli_out_open: commit it when status
  * is CLI_EXIT_OK (a failed commit prints why and gives CLI_EXIT_WRITE),
  * otherwise remove it, so that a failed command leaves no partial file.
  * Returns the status to exit with. */
-int cli_output_finish(cli_outfile *o, int status);
+int cli_output_finish(drawbar_outfile *o, int status);
 
 /* A zeroed block of size bytes for a command's state, or NULL after
  * printing "out of memory". */

@@ -1,7 +1,16 @@
 /*
  * main.c -- the drawbar program: dispatches to the subcommands
  * (commands.h) and owns the exit status.
+ *
+ * SIGINT and SIGTERM abort the output set being written (cli_active_set,
+ * drawbar_output.h) and then end the program by the signal, so that an
+ * interrupted run leaves its output folder exactly as it was.  A signal
+ * that arrives while the set is being committed waits for the commit
+ * (cli_set_finish re-raises it).
  */
+#define _POSIX_C_SOURCE 200809L
+
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -52,8 +61,36 @@ static void usage(FILE *f)
             "--pull 27.5kN\n");
 }
 
+static void on_signal(int sig)
+{
+    if (drawbar_outset_abort_signal_safe(cli_active_set)
+        == DRAWBAR_OUTSET_COMMITTING) {
+        cli_pending_signal = sig;
+        return;
+    }
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void install_handlers(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    const int sigs[2] = {SIGINT, SIGTERM};
+    for (int i = 0; i < 2; i++) {
+        struct sigaction old;
+        /* a signal the caller ignores (nohup, a background job) stays so */
+        if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+            continue;
+        sigaction(sigs[i], &sa, NULL);
+    }
+}
+
 int main(int argc, char **argv)
 {
+    install_handlers();
     if (argc < 2) {
         usage(stderr);
         return CLI_EXIT_USAGE;

@@ -3,7 +3,7 @@
  *
  * PLplot writes the figure to a temporary file next to the target, which
  * is renamed over the target only when the drawing is complete
- * (cli_outfile).  PLplot reports fatal errors through plexit(), which
+ * (drawbar_outfile).  PLplot reports fatal errors through plexit(), which
  * would exit the process; the handler installed here removes the
  * temporary file and makes the exit status 5.  That handler needs the
  * temporary name in a static variable: the plotting code is CLI-only and
@@ -21,7 +21,8 @@
 #include <plplot.h>
 
 #include "args.h"
-#include "outfile.h"
+#include "commands.h"
+#include "drawbar_output.h"
 
 /* Colour map 0 entries used below. */
 enum {
@@ -29,14 +30,18 @@ enum {
     C_SF = 7, C_SR = 8, C_KT = 9, C_SWEET = 10, C_N = 11
 };
 
-static cli_outfile *plot_outfile; /* for the plexit handler only */
+static drawbar_outfile *plot_outfile; /* for the plexit handler only */
 
 static int plot_exit_handler(PLCHAR_VECTOR msg)
 {
     fprintf(stderr, "drawbar: cannot write the plot: %s\n",
             msg && *msg ? msg : "PLplot error");
     if (plot_outfile)
-        cli_outfile_abort(plot_outfile);
+        drawbar_outfile_abort(plot_outfile);
+    if (cli_active_set) { /* PLplot ends the process: leave DIR as it was */
+        drawbar_outset_abort(cli_active_set);
+        cli_active_set = NULL;
+    }
     return CLI_EXIT_WRITE;
 }
 
@@ -494,7 +499,23 @@ static void draw(const drawbar_point *pts, size_t n,
     bottom_panel(pts, n, &fr, x, y, x2);
 }
 
-int cli_plot_begin(const char *path, cli_outfile *o, double w, double h,
+/* 1 when path is a file in an output set's staging directory
+ * (drawbar_outset_path): PLplot then writes it directly, the set's commit
+ * makes it visible, and an abort removes it; no temporary of its own. */
+static int in_staging(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return 0;
+    const char *p = slash;
+    while (p > path && p[-1] != '/')
+        p--;
+    size_t n = strlen(DRAWBAR_OUTSET_STAGING_PREFIX);
+    return (size_t)(slash - p) > n
+           && strncmp(p, DRAWBAR_OUTSET_STAGING_PREFIX, n) == 0;
+}
+
+int cli_plot_begin(const char *path, drawbar_outfile *o, double w, double h,
                    void (*colours)(void), char *err, size_t errlen)
 {
     const char *dev = cli_plot_device(path);
@@ -503,8 +524,12 @@ int cli_plot_begin(const char *path, cli_outfile *o, double w, double h,
                  "in .svg, .png or .pdf", path);
         return -1;
     }
-    if (cli_outfile_open(o, path, CLI_OUTFILE_NAME, err, errlen) != 0)
+    if (in_staging(path)) {
+        memset(o, 0, sizeof *o); /* inactive: nothing to commit or abort */
+        snprintf(o->write_path, sizeof o->write_path, "%s", path);
+    } else if (cli_out_open(o, path, DRAWBAR_OUTFILE_NAME, err, errlen) != 0) {
         return -1;
+    }
     plot_outfile = o;
     plsexit(plot_exit_handler);
     plsdev(dev);
@@ -517,12 +542,14 @@ int cli_plot_begin(const char *path, cli_outfile *o, double w, double h,
     return 0;
 }
 
-int cli_plot_end(cli_outfile *o, char *err, size_t errlen)
+int cli_plot_end(drawbar_outfile *o, char *err, size_t errlen)
 {
     plend();
     plot_outfile = NULL;
     plsexit(NULL);
-    return cli_outfile_commit(o, err, errlen);
+    if (!o->active)
+        return 0; /* a staged file: the set's commit checks it */
+    return cli_out_commit(o, err, errlen);
 }
 
 int cli_plot_curve(const char *path, const drawbar_point *pts, size_t n,
@@ -539,7 +566,7 @@ int cli_plot_curve(const char *path, const drawbar_point *pts, size_t n,
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    cli_outfile o;
+    drawbar_outfile o;
     if (cli_plot_begin(path, &o, 1000, 1100, set_colours, err, errlen) != 0) {
         free(x);
         free(y);

@@ -12,7 +12,7 @@
 
 #include <stddef.h>
 #include "drawbar.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 
 /* The PLplot device for a file name, chosen by its extension: ".svg" ->
  * svgcairo (or PLplot's own "svg" when svgcairo is not installed), ".png"
@@ -28,11 +28,11 @@ const char *cli_plot_device(const char *path);
  * figure prints a message, removes the temporary file and exits with 5.
  * One figure at a time (PLplot itself keeps one stream).
  */
-int cli_plot_begin(const char *path, cli_outfile *o, double w, double h,
+int cli_plot_begin(const char *path, drawbar_outfile *o, double w, double h,
                    void (*colours)(void), char *err, size_t errlen);
 
 /* End the figure begun by cli_plot_begin and commit its file: 0 or -1. */
-int cli_plot_end(cli_outfile *o, char *err, size_t errlen);
+int cli_plot_end(drawbar_outfile *o, char *err, size_t errlen);
 
 /* Copy src into dst (size n, always terminated) with PLplot's escape
  * character '#' doubled, so that a user's text (a test id, a file name)

@@ -4,8 +4,8 @@
  * PLplot reports fatal errors through plexit(), which would end the
  * process; the handler installed while drawing makes it print a message
  * and the exit status 5.  The temporary output files are the caller's
- * (cli_outfile): on such an exit they are left under their temporary
- * names, never under the target names.
+ * (an output set's staging files): on such an exit the set is aborted, so
+ * the output folder is left as it was.
  */
 #include "plot_calibration.h"
 
@@ -17,6 +17,7 @@
 #include <plplot.h>
 
 #include "args.h"
+#include "commands.h"
 
 enum { C_BG = 0, C_FG = 1, C_PT = 2, C_LINE = 3, C_GRID = 4, C_REF = 5, C_N = 6 };
 
@@ -24,6 +25,10 @@ static int calib_exit_handler(PLCHAR_VECTOR msg)
 {
     fprintf(stderr, "drawbar: cannot write the plot: %s\n",
             msg && *msg ? msg : "PLplot error");
+    if (cli_active_set) { /* PLplot ends the process: leave DIR as it was */
+        drawbar_outset_abort(cli_active_set);
+        cli_active_set = NULL;
+    }
     return CLI_EXIT_WRITE;
 }
 

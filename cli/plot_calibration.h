@@ -7,7 +7,7 @@
  *   CLI_CALIB_FIG_PARITY     model against measured with the 45-degree line;
  *   CLI_CALIB_FIG_RESIDUALS  residuals (measured - model) over F_DP/W or s,
  *                            with the zero line.
- * The caller reserves the file (cli_outfile, CLI_OUTFILE_NAME) and commits
+ * The caller reserves the file (drawbar_outfile, DRAWBAR_OUTFILE_NAME) and commits
  * it: these functions only draw into write_path.  Not thread-safe: PLplot
  * has global state.
  */

@@ -9,7 +9,7 @@
 
 #include <plplot.h>
 
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "plot.h"
 
 /* Colour map 0: background, foreground, grid, then one per model. */
@@ -173,7 +173,7 @@ int cli_plot_compare(const char *path, const cli_compare_series *s,
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    cli_outfile o;
+    drawbar_outfile o;
     if (cli_plot_begin(path, &o, 1000, 800, set_colours, err, errlen) != 0) {
         free(x);
         free(y);

@@ -16,7 +16,7 @@
 #include <plplot.h>
 
 #include "args.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "plot.h"
 
 enum { C_BG = 0, C_FG = 1, C_GRID = 2, C_LIMIT = 3, C_DRAFT = 4, C_BAND = 5,
@@ -64,7 +64,7 @@ static void frame(void)
 
 
 /* Open the device and the atomic outfile; 0 or -1. */
-static int begin(const char *path, cli_outfile *o, char *err, size_t errlen)
+static int begin(const char *path, drawbar_outfile *o, char *err, size_t errlen)
 {
     if (cli_plot_begin(path, o, 1100, 800, colours, err, errlen) != 0)
         return -1;
@@ -73,7 +73,7 @@ static int begin(const char *path, cli_outfile *o, char *err, size_t errlen)
     return 0;
 }
 
-static int finish(cli_outfile *o, char *err, size_t errlen)
+static int finish(drawbar_outfile *o, char *err, size_t errlen)
 {
     return cli_plot_end(o, err, errlen);
 }
@@ -93,7 +93,7 @@ static void axis_titles(const char *xlabel, const char *ylabel,
 
 /* Two scratch arrays of n points and the figure begun: 0, or -1 with err
  * (nothing to free then). */
-static int begin_xy(const char *path, cli_outfile *o, size_t n, PLFLT **x,
+static int begin_xy(const char *path, drawbar_outfile *o, size_t n, PLFLT **x,
                     PLFLT **y, char *err, size_t errlen)
 {
     *x = malloc(n * sizeof **x);
@@ -196,7 +196,7 @@ int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
             vmax = fmax(vmax, gears[k].v[i] * 3.6);
     }
     PLFLT *x, *y;
-    cli_outfile o;
+    drawbar_outfile o;
     if (begin_xy(path, &o, nmax + 201, &x, &y, err, errlen) != 0)
         return -1;
     double xhi = nice(vmax * 1.02), yhi = nice(limit_F * 1e-3 * 1.12);
@@ -226,7 +226,7 @@ int cli_plot_drive_compare(const char *path, const drawbar_point *a,
 {
     size_t n = na > nb ? na : nb;
     PLFLT *x, *y;
-    cli_outfile o;
+    drawbar_outfile o;
     if (begin_xy(path, &o, n + 1, &x, &y, err, errlen) != 0)
         return -1;
     double xmax = 0.0;

@@ -17,7 +17,7 @@
 #include <plplot.h>
 
 #include "args.h"
-#include "outfile.h"
+#include "drawbar_output.h"
 #include "plot.h"
 
 enum { C_BG = 0, C_FG = 1, C_BAR = 2, C_MED = 3, C_GRID = 4, C_LINE = 5,
@@ -36,7 +36,7 @@ static void colours(void)
 }
 
 /* Start a figure of w x h into path; 0 or -1 with err. */
-static int begin(const char *path, cli_outfile *o, int w, int h, char *err,
+static int begin(const char *path, drawbar_outfile *o, int w, int h, char *err,
                  size_t errlen)
 {
     if (cli_plot_begin(path, o, w, h, colours, err, errlen) != 0)
@@ -45,7 +45,7 @@ static int begin(const char *path, cli_outfile *o, int w, int h, char *err,
     return 0;
 }
 
-static int end(cli_outfile *o, char *err, size_t errlen)
+static int end(drawbar_outfile *o, char *err, size_t errlen)
 {
     return cli_plot_end(o, err, errlen);
 }
@@ -82,7 +82,7 @@ int cli_plot_cosines(const char *path, const char *const *names, int np,
 {
     static const char *const eff[3] = {"#gy#dT#u power delivery",
                                        "#gy#dS#u slip", "#gy#dM#u motion"};
-    cli_outfile o;
+    drawbar_outfile o;
     if (begin(path, &o, 1200, 520, err, errlen) != 0)
         return -1;
     plschr(0.0, 1.0);
@@ -280,7 +280,7 @@ int cli_plot_surface(const char *path, const char *eff_label, const double *a,
     int nrow = (nc + ncol - 1) / ncol;
     surface S = {a, a_T, a_lo, a_hi, b_lo, b_hi, 0.0, 0.0};
     surface_range(&S, c, nc);
-    cli_outfile o;
+    drawbar_outfile o;
     if (begin(path, &o, 300 * ncol + 160, 300 * nrow + 110, err, errlen) != 0)
         return -1;
     /* cmap1: a perceptual-ish blue -> yellow ramp */
@@ -338,7 +338,7 @@ int cli_plot_scatter(const char *path, const double *const *model,
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    cli_outfile o;
+    drawbar_outfile o;
     if (begin(path, &o, 1200, 460, err, errlen) != 0) {
         free(x);
         free(y);

@@ -25,7 +25,7 @@
 
 #include <cmocka.h>
 
-#include "outfile.h"
+#include "commands.h"
 #include "output.h"
 
 static const char POINT_COLUMNS[] =
@@ -512,13 +512,13 @@ static void test_outfile_success(void **state)
     (void)state;
     char path[512], err[512];
     snprintf(path, sizeof path, "%s/out.csv", tmpdir);
-    cli_outfile o;
-    assert_int_equal(cli_outfile_open(&o, path, CLI_OUTFILE_STREAM, err,
+    drawbar_outfile o;
+    assert_int_equal(cli_out_open(&o, path, DRAWBAR_OUTFILE_STREAM, err,
                                       sizeof err), 0);
     fprintf(o.f, "a,b\n1,2\n");
     /* nothing visible under the target name before the commit */
     assert_int_not_equal(access(path, F_OK), 0);
-    assert_int_equal(cli_outfile_commit(&o, err, sizeof err), 0);
+    assert_int_equal(cli_out_commit(&o, err, sizeof err), 0);
     FILE *f = fopen(path, "r");
     assert_non_null(f);
     char buf[64] = "";
@@ -544,11 +544,11 @@ static void test_outfile_abort_keeps_old(void **state)
     FILE *f = fopen(path, "w");
     fputs("old\n", f);
     fclose(f);
-    cli_outfile o;
-    assert_int_equal(cli_outfile_open(&o, path, CLI_OUTFILE_STREAM, err,
+    drawbar_outfile o;
+    assert_int_equal(cli_out_open(&o, path, DRAWBAR_OUTFILE_STREAM, err,
                                       sizeof err), 0);
     fputs("new, but incomplete", o.f);
-    cli_outfile_abort(&o);
+    drawbar_outfile_abort(&o);
     f = fopen(path, "r");
     char buf[64] = "";
     size_t n = fread(buf, 1, sizeof buf - 1, f);
@@ -557,7 +557,7 @@ static void test_outfile_abort_keeps_old(void **state)
     assert_string_equal(buf, "old\n");
     assert_int_equal(count_entries(tmpdir), 1);
     unlink(path);
-    cli_outfile_abort(&o); /* harmless when inactive */
+    drawbar_outfile_abort(&o); /* harmless when inactive */
 }
 
 static void test_outfile_missing_dir(void **state)
@@ -565,17 +565,17 @@ static void test_outfile_missing_dir(void **state)
     (void)state;
     char path[512], err[512] = "";
     snprintf(path, sizeof path, "%s/no/such/dir/out.csv", tmpdir);
-    cli_outfile o;
-    assert_int_equal(cli_outfile_open(&o, path, CLI_OUTFILE_STREAM, err,
+    drawbar_outfile o;
+    assert_int_equal(cli_out_open(&o, path, DRAWBAR_OUTFILE_STREAM, err,
                                       sizeof err), -1);
     assert_non_null(strstr(err, "No such file or directory"));
     assert_int_equal(count_entries(tmpdir), 0);
-    assert_int_equal(cli_outfile_open(&o, path, CLI_OUTFILE_NAME, err,
+    assert_int_equal(cli_out_open(&o, path, DRAWBAR_OUTFILE_NAME, err,
                                       sizeof err), -1);
-    assert_int_equal(cli_outfile_open(&o, "", CLI_OUTFILE_STREAM, err,
+    assert_int_equal(cli_out_open(&o, "", DRAWBAR_OUTFILE_STREAM, err,
                                       sizeof err), -1);
     /* a directory as the target */
-    assert_int_equal(cli_outfile_open(&o, tmpdir, CLI_OUTFILE_STREAM, err,
+    assert_int_equal(cli_out_open(&o, tmpdir, DRAWBAR_OUTFILE_STREAM, err,
                                       sizeof err), -1);
     assert_int_equal(count_entries(tmpdir), 0);
 }
@@ -586,13 +586,13 @@ static void test_outfile_dev_full(void **state)
     if (access("/dev/full", W_OK) != 0)
         skip();
     char err[512] = "";
-    cli_outfile o;
-    assert_int_equal(cli_outfile_open(&o, "/dev/full", CLI_OUTFILE_STREAM,
+    drawbar_outfile o;
+    assert_int_equal(cli_out_open(&o, "/dev/full", DRAWBAR_OUTFILE_STREAM,
                                       err, sizeof err), 0);
     assert_true(o.direct); /* never renamed over a device */
     for (int i = 0; i < 1000; i++)
         fprintf(o.f, "%d,0.123456789\n", i);
-    assert_int_equal(cli_outfile_commit(&o, err, sizeof err), -1);
+    assert_int_equal(cli_out_commit(&o, err, sizeof err), -1);
     assert_non_null(strstr(err, "/dev/full"));
     struct stat st;
     assert_int_equal(stat("/dev/full", &st), 0);
@@ -604,20 +604,20 @@ static void test_outfile_name_mode(void **state)
     (void)state;
     char path[512], err[512];
     snprintf(path, sizeof path, "%s/plot.svg", tmpdir);
-    cli_outfile o;
+    drawbar_outfile o;
     /* a writer that writes nothing: an error, and nothing is left */
-    assert_int_equal(cli_outfile_open(&o, path, CLI_OUTFILE_NAME, err,
+    assert_int_equal(cli_out_open(&o, path, DRAWBAR_OUTFILE_NAME, err,
                                       sizeof err), 0);
     assert_null(o.f);
-    assert_int_equal(cli_outfile_commit(&o, err, sizeof err), -1);
+    assert_int_equal(cli_out_commit(&o, err, sizeof err), -1);
     assert_int_equal(count_entries(tmpdir), 0);
     /* a writer that writes: renamed into place */
-    assert_int_equal(cli_outfile_open(&o, path, CLI_OUTFILE_NAME, err,
+    assert_int_equal(cli_out_open(&o, path, DRAWBAR_OUTFILE_NAME, err,
                                       sizeof err), 0);
     FILE *f = fopen(o.write_path, "w");
     fputs("<svg/>\n", f);
     fclose(f);
-    assert_int_equal(cli_outfile_commit(&o, err, sizeof err), 0);
+    assert_int_equal(cli_out_commit(&o, err, sizeof err), 0);
     assert_int_equal(access(path, F_OK), 0);
     assert_int_equal(count_entries(tmpdir), 1);
     unlink(path);
