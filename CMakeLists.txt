@@ -195,6 +195,11 @@ if(DRAWBAR_TESTS)
              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER}
              ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_BINDIR} "${_flags}")
   endif()
+  # tests/hostile/run.sh (run by scripts/check.sh): its output-set checker
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tests/hostile/verify.c)
+    add_executable(hostile_verify tests/hostile/verify.c)
+    target_link_libraries(hostile_verify PRIVATE drawbar_static ${DRAWBAR_LIB_DEPS})
+  endif()
   # Data-driven CLI tests: one case per file under tests/cli/ (see tests/cli/README.md).
   if(EXISTS ${PROJECT_SOURCE_DIR}/tests/run_cli_cases.sh)
     if(TARGET drawbar_exe)

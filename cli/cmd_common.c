@@ -3,6 +3,7 @@
  * soils (--tractor, --soil, --soil-front, --soil-rear, --set), mapping
  * library statuses to exit statuses, parsing pulls.
  */
+#define _POSIX_C_SOURCE 200809L
 #include "commands.h"
 
 #include <ctype.h>
@@ -11,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "drawbar_io.h"
 #include "output.h"
@@ -425,7 +427,7 @@ int cli_output_finish(drawbar_outfile *o, int status)
 {
     char err[512];
     if (status != CLI_EXIT_OK) {
-        drawbar_outfile_abort(o);
+        cli_out_abort(o);
         return status;
     }
     if (cli_out_commit(o, err, sizeof err) != 0) {
@@ -453,21 +455,67 @@ static int copy_err(const drawbar_error *e, char *err, size_t errlen)
     return -1;
 }
 
+/* The temporary files of the single output files being written, for
+ * cli_out_signal_cleanup (a slot is in use while used[i] is 1). */
+enum { TEMP_SLOTS = 4 };
+static char temp_path[TEMP_SLOTS][DRAWBAR_OUTPUT_PATH_MAX];
+static volatile sig_atomic_t temp_used[TEMP_SLOTS];
+
+static void temp_register(const drawbar_outfile *o)
+{
+    if (!o->active || o->direct || o->is_stdout)
+        return;
+    for (int i = 0; i < TEMP_SLOTS; i++)
+        if (!temp_used[i]) {
+            memcpy(temp_path[i], o->write_path, sizeof temp_path[i]);
+            temp_used[i] = 1;
+            return;
+        }
+}
+
+/* After the commit or abort: forget the slot of o's temporary file. */
+static void temp_release(const char *write_path)
+{
+    for (int i = 0; i < TEMP_SLOTS; i++)
+        if (temp_used[i] && strcmp(temp_path[i], write_path) == 0)
+            temp_used[i] = 0;
+}
+
+void cli_out_signal_cleanup(void)
+{
+    for (int i = 0; i < TEMP_SLOTS; i++)
+        if (temp_used[i]) {
+            unlink(temp_path[i]); /* async-signal-safe */
+            temp_used[i] = 0;
+        }
+}
+
 int cli_out_open(drawbar_outfile *o, const char *path, int mode, char *err,
                  size_t errlen)
 {
     drawbar_error e = DRAWBAR_ERROR_INIT;
     if (drawbar_outfile_open(o, path, mode, &e) != DRAWBAR_OK)
         return copy_err(&e, err, errlen);
+    temp_register(o);
     return 0;
 }
 
 int cli_out_commit(drawbar_outfile *o, char *err, size_t errlen)
 {
     drawbar_error e = DRAWBAR_ERROR_INIT;
-    if (drawbar_outfile_commit(o, &e) != DRAWBAR_OK)
-        return copy_err(&e, err, errlen);
-    return 0;
+    char wp[DRAWBAR_OUTPUT_PATH_MAX];
+    memcpy(wp, o->write_path, sizeof wp);
+    int rc = drawbar_outfile_commit(o, &e);
+    temp_release(wp);
+    return rc != DRAWBAR_OK ? copy_err(&e, err, errlen) : 0;
+}
+
+void cli_out_abort(drawbar_outfile *o)
+{
+    if (!o->active)
+        return;
+    drawbar_outfile_abort(o);
+    temp_release(o->write_path);
 }
 
 int cli_set_note(drawbar_outset *set, const char *key, const char *value)

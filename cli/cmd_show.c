@@ -166,7 +166,7 @@ int cmd_show(int argc, char **argv)
                                 : cli_find_soil_preset(name), NULL);
     if (output_arg) {
         if (rc != 0) {
-            drawbar_outfile_abort(&o);
+            cli_out_abort(&o);
             cli_error_msg("cannot write '%s'", output_arg);
             return CLI_EXIT_WRITE;
         }

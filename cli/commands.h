@@ -159,6 +159,13 @@ void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
 int cli_out_open(drawbar_outfile *o, const char *path, int mode, char *err,
                  size_t errlen);
 int cli_out_commit(drawbar_outfile *o, char *err, size_t errlen);
+/* drawbar_outfile_abort for a file of cli_out_open (safe when inactive). */
+void cli_out_abort(drawbar_outfile *o);
+/* For a signal handler (async-signal-safe: unlink only): remove the
+ * temporary files of the output files still open with cli_out_open, so
+ * that an interrupted command leaves no ".NAME.XXXXXX" behind; the
+ * targets are not touched. */
+void cli_out_signal_cleanup(void);
 
 /* The output set being written, for the SIGINT/SIGTERM handler of main.c
  * (NULL when none), and a signal that arrived during its commit, to be

@@ -6,7 +6,8 @@
  * drawbar_output.h) and then end the program by the signal, so that an
  * interrupted run leaves its output folder exactly as it was.  A signal
  * that arrives while the set is being committed waits for the commit
- * (cli_set_finish re-raises it).
+ * (cli_set_finish re-raises it).  The temporary files of single output
+ * files (--output, --plot) are removed too (cli_out_signal_cleanup).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -68,6 +69,7 @@ static void on_signal(int sig)
         cli_pending_signal = sig;
         return;
     }
+    cli_out_signal_cleanup();
     signal(sig, SIG_DFL);
     raise(sig);
 }

@@ -37,7 +37,7 @@ static int plot_exit_handler(PLCHAR_VECTOR msg)
     fprintf(stderr, "drawbar: cannot write the plot: %s\n",
             msg && *msg ? msg : "PLplot error");
     if (plot_outfile)
-        drawbar_outfile_abort(plot_outfile);
+        cli_out_abort(plot_outfile);
     if (cli_active_set) { /* PLplot ends the process: leave DIR as it was */
         drawbar_outset_abort(cli_active_set);
         cli_active_set = NULL;

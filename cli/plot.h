@@ -1,6 +1,6 @@
 /*
  * plot.h -- the efficiency-curve figure (like thesis Fig. 2.5), drawn with
- * PLplot's cairo drivers and written atomically (outfile.h).
+ * PLplot's cairo drivers and written atomically (drawbar_output.h).
  *
  * Top panel: eta_T, eta_S, eta_M (in %) against F_DP/W from 0 to the last
  * point, with a legend, the sweet spot marked and labelled and the wind-up

@@ -1,6 +1,6 @@
 /*
  * plot_field.h -- the figures of the tractor at work, with PLplot's cairo
- * drivers, written atomically (outfile.h):
+ * drivers, written atomically (drawbar_output.h):
  *
  *  - the pull-speed chart of a tractor test: drawbar pull against travel
  *    speed at full throttle, one curve per gear, the traction limit drawn

@@ -1,6 +1,6 @@
 /*
  * plot_study.h -- the figures of the design study (drawbar study), drawn
- * with PLplot's cairo drivers and written atomically (outfile.h):
+ * with PLplot's cairo drivers and written atomically (drawbar_output.h):
  *
  *  - the direction-cosine bar chart (thesis Fig. 3.8): one bar per
  *    parameter spanning min..max of its direction cosine, the median

@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 echo "== tests (Release, -Wall -Wextra -Werror)"
 ctest --test-dir build --output-on-failure
+echo "== hostile outputs: signals, concurrent runs, permissions, round trips (tests/hostile)"
+bash tests/hostile/run.sh build/drawbar | grep -v '^ok '
 
 echo "== tests under ASan + UBSan"
 cmake -S . -B build-san -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRAWBAR_WERROR=ON -DDRAWBAR_SANITIZE=ON >/dev/null
