@@ -1130,7 +1130,8 @@ static int write_outputs(const run *R, int argc, char **argv)
     if (cli_set_begin(&set, R->o.out, argc, argv) != 0)
         return CLI_EXIT_WRITE;
     char err[DRAWBAR_OUTPUT_PATH_MAX + 256];
-    int fail = cli_set_note(set, "data", R->d.path) != 0;
+    int fail = cli_set_note(set, "data", R->d.path) != 0
+               || (R->soil_name && cli_set_note(set, "soil", R->soil_name) != 0);
     if (!fail && (write_tables(R, set, err, sizeof err) != 0
                   || (!R->o.no_plots
                       && plot_tests(R, set, err, sizeof err) != 0))) {

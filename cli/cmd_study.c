@@ -679,6 +679,13 @@ static int prepare_output(study *S)
     /* last: the folder is locked from here until the commit or abort */
     if (cli_set_begin(&od->set, od->dir, S->a.argc, S->a.argv) != 0)
         return CLI_EXIT_WRITE;
+    if (cli_set_note(od->set, "tractor", S->setup.tractor_arg) != 0
+        || cli_set_note(od->set, "soil_front", S->setup.soil_front_name) != 0
+        || cli_set_note(od->set, "soil_rear", S->setup.soil_rear_name) != 0) {
+        int rc = cli_set_finish(od->set, CLI_EXIT_WRITE);
+        od->set = NULL;
+        return rc;
+    }
     return -1;
 }
 
