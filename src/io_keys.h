@@ -77,4 +77,40 @@ void dbi_derived_message(const drawbar_tractor *t, const char *name,
  * the tractor and soil readers. */
 int dbi_keys_read_file(dbi_keys *c, FILE *f, drawbar_error *err);
 
+/* ---- io_read.c: the rest of that common front ------------------------------ */
+
+/* Line of the key that gave field name (or another key of its group, W|mass
+ * ...), 0 when none did. */
+int dbi_keys_field_line(const dbi_keys *c, const char *field);
+
+/* A drawbar_*_check message "FIELD: ..." as an error at the line of FIELD. */
+int dbi_keys_check_error(const dbi_keys *c, const char *msg,
+                         drawbar_error *err);
+
+/* What a reader does with the keys of a whole file: fill *out (a
+ * drawbar_soil or a drawbar_tractor_file) or fill err. */
+typedef int (*dbi_keys_finish_fn)(dbi_keys *c, void *out, drawbar_error *err);
+
+/* Read a file of kind (enum dbi_file_kind) from f, or from buf when f is
+ * NULL, and finish it into out ("no soil to fill" when out is NULL). */
+int dbi_keys_read(int kind, dbi_keys_finish_fn finish, FILE *f,
+                  const char *buf, size_t len, const char *name, void *out,
+                  drawbar_error *err);
+/* The bodies of drawbar_*_read_file, _read_buffer and _read_path. */
+int dbi_keys_read_stream(int kind, dbi_keys_finish_fn finish, FILE *f,
+                         const char *name, void *out, drawbar_error *err);
+int dbi_keys_read_buffer(int kind, dbi_keys_finish_fn finish, const char *buf,
+                         size_t len, const char *name, void *out,
+                         drawbar_error *err);
+int dbi_keys_read_path(int kind, dbi_keys_finish_fn finish, const char *path,
+                       void *out, drawbar_error *err);
+/* Fill out with the preset name, or return a status other than
+ * DRAWBAR_OK when there is none. */
+typedef int (*dbi_keys_preset_fn)(const char *name, void *out);
+/* drawbar_*_load: the checks of its arguments, the preset name_or_path or
+ * else the file name_or_path (a message names the presets of kind). */
+int dbi_keys_load(int kind, dbi_keys_finish_fn finish,
+                  dbi_keys_preset_fn preset, const char *name_or_path,
+                  void *out, drawbar_error *err);
+
 #endif

@@ -5,7 +5,6 @@
  * applied after the primary ones, and the engine and ballast sections are
  * finished.
  */
-#include <stdlib.h>
 #include <string.h>
 
 #include "io_keys.h"
@@ -34,21 +33,6 @@ const char *drawbar_drive_name(int drive)
 {
     return drive == DRAWBAR_DRIVE_MFWD ? "mfwd"
            : drive == DRAWBAR_DRIVE_2WD ? "2wd" : NULL;
-}
-
-/* Line of the key that gave tractor field name (for check messages). */
-static int field_line(const dbi_keys *c, const char *field)
-{
-    int i = dbi_keys_index(c, field);
-    if (i >= 0 && c->line[i])
-        return c->line[i];
-    for (int g = dbi_group_of(field), k = 0; g >= 0 && dbi_tractor_groups[g][k];
-         k++) {
-        int j = dbi_keys_index(c, dbi_tractor_groups[g][k]);
-        if (j >= 0 && c->line[j])
-            return c->line[j];
-    }
-    return 0;
 }
 
 /* A designation gives the width b (when not given), the overall diameter
@@ -150,19 +134,10 @@ static int check_tractor(const dbi_keys *c, const drawbar_tractor *t,
     char msg[512];
     if (dbi_io_tractor_check(t, msg, sizeof msg) == DRAWBAR_OK)
         return DRAWBAR_OK;
-    char field[32] = "";
-    size_t k = strcspn(msg, ":");
-    if (k < sizeof field) {
-        memcpy(field, msg, k);
-        field[k] = '\0';
-    }
-    int line = field_line(c, field);
-    return dbi_error_set(err, DRAWBAR_EINVAL, c->file, line, NULL, NULL, "%s",
-                         msg);
+    return dbi_keys_check_error(c, msg, err);
 }
 
-static int finish_tractor(dbi_keys *c, drawbar_tractor_file *out,
-                          drawbar_error *err)
+static int finish_tractor(dbi_keys *c, void *out, drawbar_error *err)
 {
     int st = check_complete(c, err);
     if (st != DRAWBAR_OK)
@@ -184,100 +159,48 @@ static int finish_tractor(dbi_keys *c, drawbar_tractor_file *out,
     }
     tf.has_ballast = c->section_line[DBI_SEC_BALLAST] != 0;
     tf.ballast = c->ballast;
-    *out = tf;
+    *(drawbar_tractor_file *)out = tf;
     return DRAWBAR_OK;
-}
-
-/* Read from f (or from buf when f is NULL). */
-static int read_tractor(FILE *f, const char *buf, size_t len, const char *name,
-                        drawbar_tractor_file *tf, drawbar_error *err)
-{
-    if (!tf)
-        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
-                             "no tractor to fill");
-    dbi_keys *c = malloc(sizeof *c);
-    if (!c)
-        return dbi_error_set(err, DRAWBAR_ENOMEM, name, 0, NULL, NULL,
-                             "out of memory");
-    int st = dbi_keys_init(c, name ? name : "(memory)", DBI_KIND_TRACTOR, err);
-    if (st == DRAWBAR_OK)
-        st = f ? dbi_keys_read_file(c, f, err)
-               : dbi_keys_scan(c, buf ? buf : "", buf ? len : 0, err);
-    if (st == DRAWBAR_OK)
-        st = finish_tractor(c, tf, err);
-    dbi_keys_done(c);
-    free(c);
-    return st;
 }
 
 int drawbar_tractor_file_read_file(FILE *f, const char *name,
                                    drawbar_tractor_file *tf, drawbar_error *err)
 {
-    if (!f)
-        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
-                             "no file to read");
-    return read_tractor(f, NULL, 0, name, tf, err);
+    return dbi_keys_read_stream(DBI_KIND_TRACTOR, finish_tractor, f, name, tf,
+                                err);
 }
 
 int drawbar_tractor_file_read_buffer(const char *buf, size_t len,
                                      const char *name, drawbar_tractor_file *tf,
                                      drawbar_error *err)
 {
-    if (len > DRAWBAR_IO_FILE_MAX)
-        return dbi_error_set(err, DRAWBAR_EINVAL, name ? name : "(memory)", 0,
-                             NULL, NULL, "file too large (more than %ld "
-                             "bytes): a tractor file is a few hundred bytes "
-                             "of text", (long)DRAWBAR_IO_FILE_MAX);
-    return read_tractor(NULL, buf, len, name, tf, err);
-}
-
-static int read_path(const char *path, const char *presets, const char *near,
-                     drawbar_tractor_file *tf, drawbar_error *err)
-{
-    FILE *f = dbi_io_open(path, "tractor", presets, near, err);
-    if (!f)
-        return err ? err->status : DRAWBAR_EINVAL;
-    int st = read_tractor(f, NULL, 0, path, tf, err);
-    fclose(f);
-    return st;
+    return dbi_keys_read_buffer(DBI_KIND_TRACTOR, finish_tractor, buf, len,
+                                name, tf, err);
 }
 
 int drawbar_tractor_file_read_path(const char *path, drawbar_tractor_file *tf,
                                    drawbar_error *err)
 {
-    if (!path || !*path)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
-                             "tractor: empty file name");
-    return read_path(path, NULL, NULL, tf, err);
+    return dbi_keys_read_path(DBI_KIND_TRACTOR, finish_tractor, path, tf, err);
+}
+
+/* A tractor preset, with its engine when there is one. */
+static int tractor_preset(const char *name, void *out)
+{
+    drawbar_tractor_file pre;
+    drawbar_tractor_file_init(&pre);
+    if (drawbar_tractor_preset_get(name, &pre.tractor) != DRAWBAR_OK)
+        return DRAWBAR_EINVAL;
+    if (drawbar_engine_preset_get(name, &pre.engine, &pre.gearbox)
+        == DRAWBAR_OK)
+        pre.has_engine = 1;
+    *(drawbar_tractor_file *)out = pre;
+    return DRAWBAR_OK;
 }
 
 int drawbar_tractor_file_load(const char *name_or_path, drawbar_tractor_file *tf,
                               drawbar_error *err)
 {
-    if (!name_or_path || !*name_or_path)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
-                             "tractor: empty name: give a preset name or a "
-                             "file");
-    if (!tf)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
-                             "no tractor to fill");
-    drawbar_tractor_file pre;
-    drawbar_tractor_file_init(&pre);
-    if (drawbar_tractor_preset_get(name_or_path, &pre.tractor) == DRAWBAR_OK) {
-        if (drawbar_engine_preset_get(name_or_path, &pre.engine, &pre.gearbox)
-            == DRAWBAR_OK)
-            pre.has_engine = 1;
-        *tf = pre;
-        return DRAWBAR_OK;
-    }
-    size_t count;
-    const drawbar_tractor_preset *p = drawbar_tractor_presets(&count);
-    const char *names[16];
-    size_t n = 0;
-    for (size_t i = 0; i < count && i < 16; i++)
-        names[n++] = p[i].name;
-    char list[512];
-    dbi_join(names, n, list, sizeof list);
-    return read_path(name_or_path, list, dbi_nearest(name_or_path, names, n),
-                     tf, err);
+    return dbi_keys_load(DBI_KIND_TRACTOR, finish_tractor, tractor_preset,
+                         name_or_path, tf, err);
 }
