@@ -1173,46 +1173,67 @@ static double equivalent_optima(const fitctx *c, const start_result *sr,
     return thr;
 }
 
-int drawbar_calib_fit(const drawbar_calib_spec *spec,
-                      drawbar_calib_result *res, drawbar_error *err)
+/* The start of drawbar_calib_fit and _validate: res emptied, spec checked
+ * (fitting: for a fit, else for a validation), res allocated, the channel
+ * scales into scale. */
+static int result_begin(const drawbar_calib_spec *spec, int fitting,
+                        drawbar_calib_result *res, double *scale,
+                        drawbar_error *err)
 {
-    double t0 = omp_get_wtime();
     if (!res)
         return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
                              "no result given (NULL pointer)");
     drawbar_calib_result_free(res); /* the ownership rule of drawbar.h */
-    int rc = drawbar_calib_check(spec, err);
+    int rc = fitting ? drawbar_calib_check(spec, err)
+                     : check_common(spec, 0u, err);
     if (rc != DRAWBAR_OK)
         return rc;
     rc = result_alloc(res, spec);
     if (rc != DRAWBAR_OK)
         return rc;
-    double scale[NCH];
     channel_scales(spec, scale);
+    return DRAWBAR_OK;
+}
 
-    int ns = spec->starts;
-    start_result *sr = calloc((size_t)ns, sizeof *sr);
-    if (!sr) {
-        drawbar_calib_result_free(res);
+/* ctx_init and the residual vector *f of c->m values; on failure nothing
+ * is left allocated. */
+static int ctx_init_f(fitctx *c, const drawbar_calib_spec *spec, unsigned fit,
+                      const double *scale, double **f)
+{
+    int rc = ctx_init(c, spec, fit, scale);
+    *f = rc == DRAWBAR_OK ? malloc(c->m * sizeof **f) : NULL;
+    if (rc != DRAWBAR_OK || !*f) {
+        if (rc == DRAWBAR_OK)
+            ctx_free(c);
         return DRAWBAR_ENOMEM;
     }
+    return DRAWBAR_OK;
+}
+
+/* The ns starts, in parallel; *best gets the one of least cost, *nfev the
+ * evaluations of all.  On failure sr and res are freed. */
+static int run_starts(const drawbar_calib_spec *spec, const double *scale,
+                      start_result *sr, int ns, int *best, int *nfev,
+                      drawbar_calib_result *res, drawbar_error *err)
+{
     int nt = drawbar_thread_count(spec->threads, (size_t)ns); /* NOLINT(clang-analyzer-deadcode.DeadStores): read by num_threads() */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
     for (int k = 0; k < ns; k++)
         run_start(spec, scale, k, &sr[k]);
 
-    int best = -1, nfev = 0;
+    *best = -1;
+    *nfev = 0;
     for (int k = 0; k < ns; k++) {
         if (sr[k].rc == DRAWBAR_ENOMEM) {
             free(sr);
             drawbar_calib_result_free(res);
             return DRAWBAR_ENOMEM;
         }
-        nfev += sr[k].nfev;
-        if (isfinite(sr[k].cost) && (best < 0 || sr[k].cost < sr[best].cost))
-            best = k;
+        *nfev += sr[k].nfev;
+        if (isfinite(sr[k].cost) && (*best < 0 || sr[k].cost < sr[*best].cost))
+            *best = k;
     }
-    if (best < 0) {
+    if (*best < 0) {
         free(sr);
         drawbar_calib_result_free(res);
         dbi_error_set(err, DRAWBAR_ENOCONV, NULL, 0, NULL, NULL,
@@ -1220,13 +1241,27 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
                      "of the %d starts", ns);
         return DRAWBAR_ENOCONV;
     }
+    return DRAWBAR_OK;
+}
+
+/* The fit after result_begin; on failure res is freed. */
+static int fit(const drawbar_calib_spec *spec, const double *scale,
+               drawbar_calib_result *res, drawbar_error *err)
+{
+    int ns = spec->starts;
+    start_result *sr = calloc((size_t)ns, sizeof *sr);
+    if (!sr) {
+        drawbar_calib_result_free(res);
+        return DRAWBAR_ENOMEM;
+    }
+    int best, nfev;
+    int rc = run_starts(spec, scale, sr, ns, &best, &nfev, res, err);
+    if (rc != DRAWBAR_OK)
+        return rc;
 
     fitctx c;
-    rc = ctx_init(&c, spec, spec->fit, scale);
-    double *f = rc == DRAWBAR_OK ? malloc(c.m * sizeof *f) : NULL;
-    if (rc != DRAWBAR_OK || !f) {
-        if (rc == DRAWBAR_OK)
-            ctx_free(&c);
+    double *f;
+    if (ctx_init_f(&c, spec, spec->fit, scale, &f) != DRAWBAR_OK) {
         free(sr);
         drawbar_calib_result_free(res);
         return DRAWBAR_ENOMEM;
@@ -1253,32 +1288,16 @@ int drawbar_calib_fit(const drawbar_calib_spec *spec,
         drawbar_calib_result_free(res);
         return rc;
     }
-    res->seconds = omp_get_wtime() - t0;
     return DRAWBAR_OK;
 }
 
-int drawbar_calib_validate(const drawbar_calib_spec *spec,
-                           drawbar_calib_result *res, drawbar_error *err)
+/* The validation after result_begin; on failure res is freed. */
+static int validate(const drawbar_calib_spec *spec, const double *scale,
+                    drawbar_calib_result *res)
 {
-    double t0 = omp_get_wtime();
-    if (!res)
-        return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "result", NULL,
-                             "no result given (NULL pointer)");
-    drawbar_calib_result_free(res); /* the ownership rule of drawbar.h */
-    int rc = check_common(spec, 0u, err);
-    if (rc != DRAWBAR_OK)
-        return rc;
-    rc = result_alloc(res, spec);
-    if (rc != DRAWBAR_OK)
-        return rc;
-    double scale[NCH];
-    channel_scales(spec, scale);
     fitctx c;
-    rc = ctx_init(&c, spec, 0u, scale);
-    double *f = rc == DRAWBAR_OK ? malloc(c.m * sizeof *f) : NULL;
-    if (rc != DRAWBAR_OK || !f) {
-        if (rc == DRAWBAR_OK)
-            ctx_free(&c);
+    double *f;
+    if (ctx_init_f(&c, spec, 0u, scale, &f) != DRAWBAR_OK) {
         drawbar_calib_result_free(res);
         return DRAWBAR_ENOMEM;
     }
@@ -1291,6 +1310,32 @@ int drawbar_calib_validate(const drawbar_calib_spec *spec,
     res->nfev = c.nfev;
     free(f);
     ctx_free(&c);
-    res->seconds = omp_get_wtime() - t0;
     return DRAWBAR_OK;
+}
+
+/* drawbar_calib_fit (fitting) or drawbar_calib_validate, timed. */
+static int calib_run(const drawbar_calib_spec *spec, int fitting,
+                     drawbar_calib_result *res, drawbar_error *err)
+{
+    double t0 = omp_get_wtime();
+    double scale[NCH];
+    int rc = result_begin(spec, fitting, res, scale, err);
+    if (rc != DRAWBAR_OK)
+        return rc;
+    rc = fitting ? fit(spec, scale, res, err) : validate(spec, scale, res);
+    if (rc == DRAWBAR_OK)
+        res->seconds = omp_get_wtime() - t0;
+    return rc;
+}
+
+int drawbar_calib_fit(const drawbar_calib_spec *spec,
+                      drawbar_calib_result *res, drawbar_error *err)
+{
+    return calib_run(spec, 1, res, err);
+}
+
+int drawbar_calib_validate(const drawbar_calib_spec *spec,
+                           drawbar_calib_result *res, drawbar_error *err)
+{
+    return calib_run(spec, 0, res, err);
 }
