@@ -308,7 +308,7 @@ static int valid_utf8(const unsigned char *s, size_t n, size_t *bad)
     return 1;
 }
 
-static char *trim(char *s)
+char *dbi_ini_trim(char *s)
 {
     while (*s == ' ' || *s == '\t')
         s++;
@@ -335,7 +335,7 @@ static int header_line(const dbi_ini_doc *d, char *s, int line,
                              "unexpected text '%.40s' after the section "
                              "header", after);
     *close = '\0';
-    return d->section(d->user, trim(s + 1), line, err);
+    return d->section(d->user, dbi_ini_trim(s + 1), line, err);
 }
 
 /* One "key = value" line (or a syntax error). */
@@ -348,14 +348,14 @@ static int key_line(const dbi_ini_doc *d, char *s, int line, int in_section,
                              "syntax error: expected 'key = value', "
                              "'[section]' or a comment starting with ; or #");
     *eq = '\0';
-    char *key = trim(s), *val = eq + 1;
+    char *key = dbi_ini_trim(s), *val = eq + 1;
     for (char *c = val; *c; c++) {
         if (*c == ';' && c > val && (c[-1] == ' ' || c[-1] == '\t')) {
             *c = '\0'; /* " ; comment" after the value */
             break;
         }
     }
-    val = trim(val);
+    val = dbi_ini_trim(val);
     if (!*key)
         return dbi_error_set(err, DRAWBAR_EINVAL, d->file, line, NULL, val,
                              "missing key name before '='");
@@ -411,7 +411,7 @@ int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err)
         char *t = buf;
         if (line == 1 && strncmp(t, "\xEF\xBB\xBF", 3) == 0)
             t += 3; /* a byte order mark */
-        t = trim(t);
+        t = dbi_ini_trim(t);
         if (!*t || *t == ';' || *t == '#')
             continue;
         if (*t == '[') {

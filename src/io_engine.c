@@ -52,10 +52,7 @@ struct dbi_engine_raw {
 };
 typedef struct dbi_engine_raw parsed;
 
-static int ferr(drawbar_error *err, const char *file, int line,
-                const char *key, const char *fmt, ...)
-    __attribute__((format(printf, 5, 6)));
-static int ferr(drawbar_error *err, const char *file, int line,
+int dbi_io_ferr(drawbar_error *err, const char *file, int line,
                 const char *key, const char *fmt, ...)
 {
     va_list ap;
@@ -112,9 +109,9 @@ int dbi_engine_raw_section(dbi_engine_raw *r, const char *name, int line,
         return 0;
     *status = DRAWBAR_OK;
     if (r->sec_line[sec])
-        *status = ferr(err, r->file, line, NULL, "[%s]: duplicated section "
-                       "(first at line %d): give each section once", name,
-                       r->sec_line[sec]);
+        *status = dbi_io_ferr(err, r->file, line, NULL, "[%s]: duplicated section "
+                              "(first at line %d): give each section once", name,
+                              r->sec_line[sec]);
     r->sec_line[sec] = line;
     r->sec = sec;
     return 1;
@@ -143,11 +140,11 @@ static int sfc_key(dbi_engine_raw *p, const char *key, const char *val,
     char tail[16];
     if (snprintf(tail, sizeof tail, "sfc_%d", row) < 0
         || strcmp(tail, key) != 0 || row < 1 || row > MAX_SFC_ROWS)
-        return ferr(err, p->file, line, key, "a map row is sfc_1 .. sfc_%d, "
-                    "one per speed", MAX_SFC_ROWS);
+        return dbi_io_ferr(err, p->file, line, key, "a map row is sfc_1 .. sfc_%d, "
+                           "one per speed", MAX_SFC_ROWS);
     if (p->sfc_line[row - 1])
-        return ferr(err, p->file, line, key, "duplicated key (first given at "
-                    "line %d): give each key once", p->sfc_line[row - 1]);
+        return dbi_io_ferr(err, p->file, line, key, "duplicated key (first given at "
+                           "line %d): give each key once", p->sfc_line[row - 1]);
     if (!(p->sfc[row - 1] = dup_text(val)))
         return dbi_error_set(err, DRAWBAR_ENOMEM, p->file, line, key, NULL,
                              "out of memory");
@@ -162,7 +159,7 @@ int dbi_engine_raw_key(dbi_engine_raw *p, const char *key, const char *val,
     if (sec == S_SKIP)
         return DRAWBAR_OK;
     if (!*val)
-        return ferr(err, p->file, line, key, "missing value");
+        return dbi_io_ferr(err, p->file, line, key, "missing value");
     int row = 0;
     if (sec == S_FUEL && sscanf(key, "sfc_%d", &row) == 1)
         return sfc_key(p, key, val, line, row, err);
@@ -173,27 +170,17 @@ int dbi_engine_raw_key(dbi_engine_raw *p, const char *key, const char *val,
     if (idx < 0) {
         char list[512];
         key_list(sec, list, sizeof list);
-        return ferr(err, p->file, line, key, "unknown key in [%s]: allowed %s",
-                    sec_names[sec], list);
+        return dbi_io_ferr(err, p->file, line, key, "unknown key in [%s]: allowed %s",
+                           sec_names[sec], list);
     }
     if (p->line[idx])
-        return ferr(err, p->file, line, key, "duplicated key (first given at "
-                    "line %d): give each key once", p->line[idx]);
+        return dbi_io_ferr(err, p->file, line, key, "duplicated key (first given at "
+                           "line %d): give each key once", p->line[idx]);
     if (!(p->value[idx] = dup_text(val)))
         return dbi_error_set(err, DRAWBAR_ENOMEM, p->file, line, key, NULL,
                              "out of memory");
     p->line[idx] = line;
     return DRAWBAR_OK;
-}
-
-static char *trim(char *s)
-{
-    while (*s == ' ' || *s == '\t')
-        s++;
-    size_t n = strlen(s);
-    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t'))
-        s[--n] = '\0';
-    return s;
 }
 
 static int kidx(int sec, const char *key)
@@ -226,7 +213,7 @@ static int split(const char *text, char *buf, size_t buflen, char **items,
             *comma = '\0';
         if (n >= max)
             return -1;
-        items[n++] = trim(s);
+        items[n++] = dbi_ini_trim(s);
         if (!comma)
             break;
         s = comma + 1;
@@ -240,7 +227,7 @@ static int bare_number(const char *text)
     char *end;
     errno = 0;
     (void)strtod(text, &end);
-    return end != text && *trim(end) == '\0';
+    return end != text && *dbi_ini_trim(end) == '\0';
 }
 
 /* The unit part of "1400 rpm" ("rpm"), or "" for a bare number. */
@@ -262,7 +249,7 @@ static int parse_list(const parsed *p, int line, const char *key,
     char *items[MAX_ITEMS + 1];
     int n = split(text, buf, sizeof buf, items, max);
     if (n < 0) {
-        ferr(err, p->file, line, key, "more than %d values", max);
+        dbi_io_ferr(err, p->file, line, key, "more than %d values", max);
         return -1;
     }
     /* Only the last item carries a unit: it applies to all. */
@@ -278,7 +265,7 @@ static int parse_list(const parsed *p, int line, const char *key,
     for (int i = 0; i < n; i++) {
         char one[256], msg[256];
         if (!*items[i]) {
-            ferr(err, p->file, line, key, "value %d is empty: give a comma-separated list", i + 1);
+            dbi_io_ferr(err, p->file, line, key, "value %d is empty: give a comma-separated list", i + 1);
             return -1;
         }
         if (shared && i < n - 1)
@@ -286,7 +273,7 @@ static int parse_list(const parsed *p, int line, const char *key,
         else
             snprintf(one, sizeof one, "%s", items[i]);
         if (dbi_quantity_parse(one, dimension, &out[i], msg, sizeof msg) != 0) {
-            ferr(err, p->file, line, key, "value %d: %s", i + 1, msg);
+            dbi_io_ferr(err, p->file, line, key, "value %d: %s", i + 1, msg);
             return -1;
         }
     }
@@ -299,7 +286,7 @@ static int parse_one(const parsed *p, int line, const char *key,
 {
     char msg[256];
     if (dbi_quantity_parse(text, dimension, out, msg, sizeof msg) != 0) {
-        ferr(err, p->file, line, key, "%s", msg);
+        dbi_io_ferr(err, p->file, line, key, "%s", msg);
         return -1;
     }
     return 0;
@@ -315,7 +302,7 @@ static int parse_sfc_row(const parsed *p, int line, const char *key,
     char *items[MAX_ITEMS + 1];
     int n = split(text, buf, sizeof buf, items, MAX_ITEMS);
     if (n != want) {
-        ferr(err, p->file, line, key, "%d values for %d torques: give one value per torque of [fuel] torques", n < 0 ? MAX_ITEMS : n, want);
+        dbi_io_ferr(err, p->file, line, key, "%d values for %d torques: give one value per torque of [fuel] torques", n < 0 ? MAX_ITEMS : n, want);
         return -1;
     }
     const char *shared = unit_part(items[n - 1]);
@@ -332,11 +319,11 @@ static int parse_sfc_row(const parsed *p, int line, const char *key,
         else if (strcmp(u, "L/kWh") == 0 || strcmp(u, "l/kWh") == 0)
             k = 1e-3 / 3.6e6 * rho;
         else {
-            ferr(err, p->file, line, key, "value %d: unit '%s': give g/kWh or L/kWh (or kg/J)", i + 1, u);
+            dbi_io_ferr(err, p->file, line, key, "value %d: unit '%s': give g/kWh or L/kWh (or kg/J)", i + 1, u);
             return -1;
         }
         if (end == items[i] || errno != 0 || !isfinite(x) || !(x > 0)) {
-            ferr(err, p->file, line, key, "value %d: '%s' is not a positive number", i + 1, items[i]);
+            dbi_io_ferr(err, p->file, line, key, "value %d: '%s' is not a positive number", i + 1, items[i]);
             return -1;
         }
         out[i] = x * k;
@@ -350,19 +337,19 @@ static int parse_density(const parsed *p, int line, const char *text,
     char *end;
     errno = 0;
     double x = strtod(text, &end);
-    const char *u = trim(end);
+    const char *u = dbi_ini_trim(end);
     double k = 0;
     if (!strcmp(u, "kg/m^3") || !strcmp(u, "kg/m3") || !*u)
         k = 1.0;
     else if (!strcmp(u, "kg/L") || !strcmp(u, "kg/l") || !strcmp(u, "g/cm^3"))
         k = 1000.0;
     if (end == text || errno || !isfinite(x) || k == 0) {
-        ferr(err, p->file, line, "density", "'%s': give a density in kg/m^3 or kg/L", text);
+        dbi_io_ferr(err, p->file, line, "density", "'%s': give a density in kg/m^3 or kg/L", text);
         return -1;
     }
     *rho = x * k;
     if (!(*rho > 500.0 && *rho < 1200.0)) {
-        ferr(err, p->file, line, "density", "%.6g kg/m^3 is not a liquid fuel's: allowed 500 to 1200 kg/m^3", *rho);
+        dbi_io_ferr(err, p->file, line, "density", "%.6g kg/m^3 is not a liquid fuel's: allowed 500 to 1200 kg/m^3", *rho);
         return -1;
     }
     return 0;
@@ -376,7 +363,7 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
     const char *f = p->file;
     for (int s = S_ENGINE; s <= S_GEARBOX; s++) {
         if (!p->sec_line[s]) {
-            ferr(err, f, 1, NULL, "[%s]: missing section: the field operating point needs [engine] (full-load curve) and [gearbox] (gear ratios)", sec_names[s]);
+            dbi_io_ferr(err, f, 1, NULL, "[%s]: missing section: the field operating point needs [engine] (full-load curve) and [gearbox] (gear ratios)", sec_names[s]);
             return -1;
         }
     }
@@ -384,7 +371,7 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
     const char *vs = val_of(p, S_ENGINE, "speeds", &ls);
     const char *vt = val_of(p, S_ENGINE, "torques", &lt);
     if (!vs || !vt) {
-        ferr(err, f, p->sec_line[S_ENGINE], vs ? "torques" : "speeds", "missing key in [engine]: the full-load curve needs speeds and torques");
+        dbi_io_ferr(err, f, p->sec_line[S_ENGINE], vs ? "torques" : "speeds", "missing key in [engine]: the full-load curve needs speeds and torques");
         return -1;
     }
     int n = parse_list(p, ls, "speeds", vs, "angular_speed", e->omega,
@@ -396,19 +383,19 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
     if (m < 0)
         return -1;
     if (n != m || n < 2) {
-        ferr(err, f, lt, "torques", "%d values for %d speeds: give one torque per speed, at least 2", m, n);
+        dbi_io_ferr(err, f, lt, "torques", "%d values for %d speeds: give one torque per speed, at least 2", m, n);
         return -1;
     }
     e->npoints = n;
     for (int i = 1; i < n; i++) {
         if (!(e->omega[i] > e->omega[i - 1]) || !(e->omega[0] > 0)) {
-            ferr(err, f, ls, "speeds", "value %d is not above the previous one: give the curve's speeds increasing", i + 1);
+            dbi_io_ferr(err, f, ls, "speeds", "value %d is not above the previous one: give the curve's speeds increasing", i + 1);
             return -1;
         }
     }
     for (int i = 0; i < n; i++) {
         if (!(e->torque[i] > 0)) {
-            ferr(err, f, lt, "torques", "value %d must be positive", i + 1);
+            dbi_io_ferr(err, f, lt, "torques", "value %d must be positive", i + 1);
             return -1;
         }
     }
@@ -419,7 +406,7 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
         if (parse_one(p, l, "rated_speed", vr, "angular_speed", &w, err))
             return -1;
         if (!(fabs(w - e->omega_rated) <= 1e-9 * e->omega_rated)) {
-            ferr(err, f, l, "rated_speed", "%.6g rpm is not the last speed of the curve (%.6g rpm): the full-load curve ends at the rated speed, the governor line (to high_idle) follows", w * 30 / 3.14159265358979323846, e->omega_rated * 30 / 3.14159265358979323846);
+            dbi_io_ferr(err, f, l, "rated_speed", "%.6g rpm is not the last speed of the curve (%.6g rpm): the full-load curve ends at the rated speed, the governor line (to high_idle) follows", w * 30 / 3.14159265358979323846, e->omega_rated * 30 / 3.14159265358979323846);
             return -1;
         }
     }
@@ -427,11 +414,11 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
     const char *vh = val_of(p, S_ENGINE, "high_idle", &lh);
     const char *vd = val_of(p, S_ENGINE, "droop", &ld);
     if (vh && vd) {
-        ferr(err, f, ld, "droop", "conflicts with 'high_idle' at line %d: give only one of high_idle, droop", lh);
+        dbi_io_ferr(err, f, ld, "droop", "conflicts with 'high_idle' at line %d: give only one of high_idle, droop", lh);
         return -1;
     }
     if (!vh && !vd) {
-        ferr(err, f, p->sec_line[S_ENGINE], "high_idle", "missing key in [engine]: give high_idle or droop (the governor's speed regulation)");
+        dbi_io_ferr(err, f, p->sec_line[S_ENGINE], "high_idle", "missing key in [engine]: give high_idle or droop (the governor's speed regulation)");
         return -1;
     }
     if (vh) {
@@ -443,14 +430,14 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
         if (parse_one(p, ld, "droop", vd, "ratio", &d, err))
             return -1;
         if (!(d > 0 && d < 1)) {
-            ferr(err, f, ld, "droop", "%.6g is not a governor droop: allowed above 0 and below 100 %%", d);
+            dbi_io_ferr(err, f, ld, "droop", "%.6g is not a governor droop: allowed above 0 and below 100 %%", d);
             return -1;
         }
         e->omega_high_idle = e->omega_rated * (1.0 + d);
     }
     char msg[512];
     if (dbi_io_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
-        ferr(err, f, p->sec_line[S_ENGINE], NULL, "[engine] %s", msg);
+        dbi_io_ferr(err, f, p->sec_line[S_ENGINE], NULL, "[engine] %s", msg);
         return -1;
     }
     return 0;
@@ -465,7 +452,7 @@ static int read_gears(const parsed *p, const drawbar_tractor *t,
     int l;
     const char *vg = val_of(p, S_GEARBOX, "ratios", &l);
     if (!vg) {
-        ferr(err, f, p->sec_line[S_GEARBOX], "ratios", "missing key in [gearbox]: give the gear ratios engine speed / rear axle speed, lowest gear first");
+        dbi_io_ferr(err, f, p->sec_line[S_GEARBOX], "ratios", "missing key in [gearbox]: give the gear ratios engine speed / rear axle speed, lowest gear first");
         return -1;
     }
     int ng = parse_list(p, l, "ratios", vg, "none", g->tau, DRAWBAR_GEARS_MAX,
@@ -475,7 +462,7 @@ static int read_gears(const parsed *p, const drawbar_tractor *t,
     g->ngears = ng;
     for (int i = 0; i < ng; i++) {
         if (!(g->tau[i] > 0) || !(g->tau[i] < 1e4)) {
-            ferr(err, f, l, "ratios", "value %d (%.6g) must be a ratio above 0 and below 10000", i + 1, g->tau[i]);
+            dbi_io_ferr(err, f, l, "ratios", "value %d (%.6g) must be a ratio above 0 and below 10000", i + 1, g->tau[i]);
             return -1;
         }
         snprintf(g->name[i], DRAWBAR_GEAR_NAME, "%d", (i + 1) % 100000);
@@ -487,18 +474,18 @@ static int read_gears(const parsed *p, const drawbar_tractor *t,
         char *items[MAX_ITEMS + 1];
         int nn = split(vn, buf, sizeof buf, items, MAX_ITEMS);
         if (nn != ng) {
-            ferr(err, f, lnm, "names", "%d names for %d ratios: give one name per gear", nn < 0 ? MAX_ITEMS : nn, ng);
+            dbi_io_ferr(err, f, lnm, "names", "%d names for %d ratios: give one name per gear", nn < 0 ? MAX_ITEMS : nn, ng);
             return -1;
         }
         for (int i = 0; i < nn; i++) {
             size_t len = strlen(items[i]);
             if (len == 0 || len >= DRAWBAR_GEAR_NAME || strchr(items[i], ' ')) {
-                ferr(err, f, lnm, "names", "name %d '%s': give 1 to %d characters without blanks", i + 1, items[i], DRAWBAR_GEAR_NAME - 1);
+                dbi_io_ferr(err, f, lnm, "names", "name %d '%s': give 1 to %d characters without blanks", i + 1, items[i], DRAWBAR_GEAR_NAME - 1);
                 return -1;
             }
             for (int j = 0; j < i; j++) {
                 if (strcmp(g->name[j], items[i]) == 0) {
-                    ferr(err, f, lnm, "names", "'%s' names two gears", items[i]);
+                    dbi_io_ferr(err, f, lnm, "names", "'%s' names two gears", items[i]);
                     return -1;
                 }
             }
@@ -510,7 +497,7 @@ static int read_gears(const parsed *p, const drawbar_tractor *t,
         if (parse_one(p, l, "tau_d", vtd, "none", &g->tau_d, err))
             return -1;
         if (dbi_io_gearbox_check(g, t, msg, sizeof msg) != DRAWBAR_OK) {
-            ferr(err, f, l, NULL, "%s", msg);
+            dbi_io_ferr(err, f, l, NULL, "%s", msg);
             return -1;
         }
     }
@@ -539,11 +526,11 @@ static int read_fuel(const parsed *p, drawbar_engine *e, drawbar_error *err)
             want_map = 1;
         else if (strcmp(vm, "asabe-d497") == 0) {
             if (want_map) {
-                ferr(err, f, l, "model", "asabe-d497 takes no map: remove speeds, torques and sfc_* or say model = map");
+                dbi_io_ferr(err, f, l, "model", "asabe-d497 takes no map: remove speeds, torques and sfc_* or say model = map");
                 return -1;
             }
         } else {
-            ferr(err, f, l, "model", "'%s' is not a fuel model: allowed map, asabe-d497", vm);
+            dbi_io_ferr(err, f, l, "model", "'%s' is not a fuel model: allowed map, asabe-d497", vm);
             return -1;
         }
     }
@@ -554,7 +541,7 @@ static int read_fuel(const parsed *p, drawbar_engine *e, drawbar_error *err)
         return 0;
     e->fuel_model = DRAWBAR_FUEL_MAP;
     if (!vfs || !vft) {
-        ferr(err, f, p->sec_line[S_FUEL], vfs ? "torques" : "speeds", "missing key in [fuel]: a fuel map needs speeds, torques and one sfc_N row per speed");
+        dbi_io_ferr(err, f, p->sec_line[S_FUEL], vfs ? "torques" : "speeds", "missing key in [fuel]: a fuel map needs speeds, torques and one sfc_N row per speed");
         return -1;
     }
     int ns = parse_list(p, lfs, "speeds", vfs, "angular_speed", e->map_omega,
@@ -571,11 +558,11 @@ static int read_fuel(const parsed *p, drawbar_engine *e, drawbar_error *err)
         char key[16];
         snprintf(key, sizeof key, "sfc_%d", r + 1);
         if (r < ns && !p->sfc_line[r]) {
-            ferr(err, f, p->sec_line[S_FUEL], key, "missing key in [fuel]: give one row sfc_1 .. sfc_%d per speed", ns);
+            dbi_io_ferr(err, f, p->sec_line[S_FUEL], key, "missing key in [fuel]: give one row sfc_1 .. sfc_%d per speed", ns);
             return -1;
         }
         if (r >= ns && p->sfc_line[r]) {
-            ferr(err, f, p->sfc_line[r], key, "there are only %d speeds: rows sfc_1 .. sfc_%d", ns, ns);
+            dbi_io_ferr(err, f, p->sfc_line[r], key, "there are only %d speeds: rows sfc_1 .. sfc_%d", ns, ns);
             return -1;
         }
         if (r < ns
@@ -584,7 +571,7 @@ static int read_fuel(const parsed *p, drawbar_engine *e, drawbar_error *err)
             return -1;
     }
     if (dbi_io_engine_check(e, msg, sizeof msg) != DRAWBAR_OK) {
-        ferr(err, f, p->sec_line[S_FUEL], NULL, "[fuel] %s", msg);
+        dbi_io_ferr(err, f, p->sec_line[S_FUEL], NULL, "[fuel] %s", msg);
         return -1;
     }
     return 0;
@@ -615,14 +602,14 @@ int dbi_engine_raw_implement(const dbi_engine_raw *p, drawbar_implement_file *ou
     double F_i = 1.0, A = 0, B = 0, C = 0, w = 0, d = 0.01, ww = 0;
     const char *v;
     if (!p->sec_line[S_IMPLEMENT])
-        return ferr(err, file, 1, NULL, "[implement]: missing section");
+        return dbi_io_ferr(err, file, 1, NULL, "[implement]: missing section");
     v = val_of(p, S_IMPLEMENT, "name", &l);
     dbi_copy_text(out->name, sizeof out->name, v ? v : file);
     if ((v = val_of(p, S_IMPLEMENT, "F_i", &l))
         && parse_one(p, l, "F_i", v, "none", &F_i, err))
         return DRAWBAR_EINVAL;
     if (!(v = val_of(p, S_IMPLEMENT, "A", &la))) {
-        ferr(err, file, p->sec_line[S_IMPLEMENT], "A", "missing key in [implement]: give the ASABE D497 coefficients A (and B, C) in N/(m cm), N h/(m cm km), N h^2/(m cm km^2)");
+        dbi_io_ferr(err, file, p->sec_line[S_IMPLEMENT], "A", "missing key in [implement]: give the ASABE D497 coefficients A (and B, C) in N/(m cm), N h/(m cm km), N h^2/(m cm km^2)");
         return DRAWBAR_EINVAL;
     }
     if (parse_one(p, la, "A", v, "none", &A, err))
@@ -636,11 +623,11 @@ int dbi_engine_raw_implement(const dbi_engine_raw *p, drawbar_implement_file *ou
     const char *vw = val_of(p, S_IMPLEMENT, "width", &lw);
     const char *vt = val_of(p, S_IMPLEMENT, "tools", &lt);
     if (vw && vt) {
-        ferr(err, file, lt, "tools", "conflicts with 'width' at line %d: give only one of width, tools", lw);
+        dbi_io_ferr(err, file, lt, "tools", "conflicts with 'width' at line %d: give only one of width, tools", lw);
         return DRAWBAR_EINVAL;
     }
     if (!vw && !vt) {
-        ferr(err, file, p->sec_line[S_IMPLEMENT], "width", "missing key in [implement]: give width (m) or tools (a count, for the D497 rows given per tool)");
+        dbi_io_ferr(err, file, p->sec_line[S_IMPLEMENT], "width", "missing key in [implement]: give width (m) or tools (a count, for the D497 rows given per tool)");
         return DRAWBAR_EINVAL;
     }
     if (vw && parse_one(p, lw, "width", vw, "length", &w, err))
@@ -655,7 +642,7 @@ int dbi_engine_raw_implement(const dbi_engine_raw *p, drawbar_implement_file *ou
         && parse_one(p, l, "working_width", v, "length", &ww, err))
         return DRAWBAR_EINVAL;
     if (vt && !(ww > 0)) {
-        ferr(err, file, p->sec_line[S_IMPLEMENT], "working_width", "missing key in [implement]: with tools, give the working width for per-hectare figures");
+        dbi_io_ferr(err, file, p->sec_line[S_IMPLEMENT], "working_width", "missing key in [implement]: with tools, give the working width for per-hectare figures");
         return DRAWBAR_EINVAL;
     }
     if (drawbar_implement_from_d497(F_i, A, B, C, w, d, &out->implement) != DRAWBAR_OK) {
@@ -663,11 +650,11 @@ int dbi_engine_raw_implement(const dbi_engine_raw *p, drawbar_implement_file *ou
         char msg[256];
         if (dbi_io_implement_check(&x, msg, sizeof msg) == DRAWBAR_OK)
             snprintf(msg, sizeof msg, "rejected by the library");
-        ferr(err, file, p->sec_line[S_IMPLEMENT], NULL, "%s", msg);
+        dbi_io_ferr(err, file, p->sec_line[S_IMPLEMENT], NULL, "%s", msg);
         return DRAWBAR_EINVAL;
     }
     if (!(ww > 0 && ww < 100)) {
-        ferr(err, file, l, "working_width", "%.6g m: allowed above 0 and below 100 m", ww);
+        dbi_io_ferr(err, file, l, "working_width", "%.6g m: allowed above 0 and below 100 m", ww);
         return DRAWBAR_EINVAL;
     }
     out->working_width = ww;

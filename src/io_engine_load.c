@@ -9,19 +9,6 @@
 
 #include "io_internal.h"
 
-static int ferr(drawbar_error *err, const char *file, int line,
-                const char *key, const char *fmt, ...)
-    __attribute__((format(printf, 5, 6)));
-static int ferr(drawbar_error *err, const char *file, int line,
-                const char *key, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    int st = dbi_error_vset(err, DRAWBAR_EINVAL, file, line, key, NULL, fmt, ap);
-    va_end(ap);
-    return st;
-}
-
 /* ---- files ---------------------------------------------------------------- */
 
 typedef struct {
@@ -45,11 +32,11 @@ static int raw_section(void *user, const char *name, int line,
             return DRAWBAR_OK;
         }
     }
-    return ferr(err, d->file, line, NULL,
-                "[%s]: unknown section: allowed %s", name,
-                d->mask == 1u ? "[engine], [gearbox], [fuel] and the "
-                                "tractor's sections"
-                              : "[implement]");
+    return dbi_io_ferr(err, d->file, line, NULL,
+                       "[%s]: unknown section: allowed %s", name,
+                       d->mask == 1u ? "[engine], [gearbox], [fuel] and the "
+                                       "tractor's sections"
+                                     : "[implement]");
 }
 
 static int raw_key(void *user, const char *key, const char *value, int line,
@@ -79,9 +66,9 @@ static int raw_read(const char *path, const char *buf, size_t len,
             return st;
         buf = text;
     } else if (len > DRAWBAR_IO_FILE_MAX) {
-        return ferr(err, name, 0, NULL, "file too large (more than %ld "
-                    "bytes): a %s file is a few hundred bytes of text",
-                    (long)DRAWBAR_IO_FILE_MAX, what);
+        return dbi_io_ferr(err, name, 0, NULL, "file too large (more than %ld "
+                           "bytes): a %s file is a few hundred bytes of text",
+                           (long)DRAWBAR_IO_FILE_MAX, what);
     }
     raw_doc d = {dbi_engine_raw_new(name), name, mask};
     if (!d.raw)
@@ -109,7 +96,7 @@ static int engine_read(const char *path, const char *buf, size_t len,
 {
     dbi_engine_raw *r = NULL;
     if (!e || !g)
-        return ferr(err, name, 0, NULL, "no engine or gearbox to fill");
+        return dbi_io_ferr(err, name, 0, NULL, "no engine or gearbox to fill");
     int st = raw_read(path, buf, len, name, 1u, &r, err);
     if (st != DRAWBAR_OK)
         return st;
@@ -136,8 +123,8 @@ int drawbar_engine_load(const char *tractor_arg, const char *engine_path,
     if (engine_path)
         return engine_read(engine_path, NULL, 0, engine_path, t, e, g, err);
     if (!tractor_arg || !*tractor_arg)
-        return ferr(err, NULL, 0, NULL, "tractor: empty name: give a preset "
-                    "name or a file");
+        return dbi_io_ferr(err, NULL, 0, NULL, "tractor: empty name: give a preset "
+                           "name or a file");
     size_t n = 0;
     const drawbar_engine_preset *ps = drawbar_engine_presets(&n);
     for (size_t i = 0; i < n; i++) {
@@ -151,9 +138,9 @@ int drawbar_engine_load(const char *tractor_arg, const char *engine_path,
     }
     drawbar_tractor probe;
     if (drawbar_tractor_preset_get(tractor_arg, &probe) == DRAWBAR_OK)
-        return ferr(err, NULL, 0, NULL, "tractor preset '%s' has no engine "
-                    "data: give --engine FILE with [engine] and [gearbox] "
-                    "sections, or use maxxum-115 or t7-260", tractor_arg);
+        return dbi_io_ferr(err, NULL, 0, NULL, "tractor preset '%s' has no engine "
+                           "data: give --engine FILE with [engine] and [gearbox] "
+                           "sections, or use maxxum-115 or t7-260", tractor_arg);
     return engine_read(tractor_arg, NULL, 0, tractor_arg, t, e, g, err);
 }
 
@@ -163,7 +150,7 @@ static int implement_read(const char *path, const char *buf, size_t len,
 {
     dbi_engine_raw *r = NULL;
     if (!f)
-        return ferr(err, name, 0, NULL, "no implement to fill");
+        return dbi_io_ferr(err, name, 0, NULL, "no implement to fill");
     int st = raw_read(path, buf, len, name, 2u, &r, err);
     if (st != DRAWBAR_OK)
         return st;
@@ -180,7 +167,7 @@ int drawbar_implement_read_path(const char *path, drawbar_implement_file *f,
                                 drawbar_error *err)
 {
     if (!path || !*path)
-        return ferr(err, NULL, 0, NULL, "implement: empty file name");
+        return dbi_io_ferr(err, NULL, 0, NULL, "implement: empty file name");
     return implement_read(path, NULL, 0, path, f, err);
 }
 

@@ -48,6 +48,10 @@ typedef struct {
  */
 int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err);
 
+/* s without its leading and trailing blanks and tabs (the end is cut in
+ * place). */
+char *dbi_ini_trim(char *s);
+
 /* Read a whole file into a malloc'ed buffer (at most DRAWBAR_IO_FILE_MAX
  * bytes; *len gets its size).  what ("tractor", "soil") names the file kind
  * in messages.  Returns DRAWBAR_OK or a status with err filled. */
@@ -91,6 +95,11 @@ int dbi_io_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
 int dbi_io_implement_check(const drawbar_implement *imp, char *msg, size_t n);
 
 /* ---- io_engine.c: [engine], [gearbox], [fuel] and [implement] ------------- */
+
+/* dbi_error_set with DRAWBAR_EINVAL and no value. */
+int dbi_io_ferr(drawbar_error *err, const char *file, int line,
+                const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 typedef struct dbi_engine_raw dbi_engine_raw;
 

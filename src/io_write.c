@@ -83,6 +83,40 @@ static void write_key(FILE *f, const drawbar_param *p, const char *key,
     fprintf(f, "%s = %s\n", key, num);
 }
 
+/* "# preset NAME: DESCRIPTION" and "# source: SOURCE" (when given). */
+static void write_preset_head(FILE *f, const char *name,
+                              const char *description, const char *source)
+{
+    char line[512];
+    snprintf(line, sizeof line, "preset %s: %s", name,
+             description ? description : "");
+    write_wrapped(f, "# ", line);
+    if (source) {
+        snprintf(line, sizeof line, "source: %s", source);
+        write_wrapped(f, "# ", line);
+    }
+}
+
+/* The notes of a preset that belong to no written key, for the header. */
+static void write_header_notes(FILE *f, const char *const *notes,
+                               size_t nnotes)
+{
+    static const char *const written[] = {
+        "W", "B", "K_M", "h", "L", "eta_tr", "tau_tr", "r_f", "b_f", "r_r",
+        "b_r", "d_f", "d_r", "h_s_f", "h_s_r", "delta_f", "delta_r",
+        "tyre_pressure_front", "tyre_pressure_rear"};
+    for (size_t i = 0; i < nnotes; i++) {
+        int match = 0;
+        for (size_t k = 0; k < sizeof written / sizeof written[0]; k++) {
+            size_t kl = strlen(written[k]);
+            if (!strncmp(notes[i], written[k], kl) && notes[i][kl] == ':')
+                match = 1;
+        }
+        if (!match)
+            write_wrapped(f, "# note: ", notes[i]);
+    }
+}
+
 static int write_tractor(FILE *f, const drawbar_tractor *t,
                          const drawbar_tractor_preset *preset)
 {
@@ -103,34 +137,15 @@ static int write_tractor(FILE *f, const drawbar_tractor *t,
                "\"L = 6.59 %%\".  Comments start with ; or #.\n");
     if (preset) {
         char line[512];
-        snprintf(line, sizeof line, "preset %s: %s", preset->name,
-                 preset->description ? preset->description : "");
-        write_wrapped(f, "# ", line);
-        if (preset->source) {
-            snprintf(line, sizeof line, "source: %s", preset->source);
-            write_wrapped(f, "# ", line);
-        }
+        write_preset_head(f, preset->name, preset->description,
+                          preset->source);
         if (preset->default_soil) {
             snprintf(line, sizeof line, "tested on soil: %s",
                      preset->default_soil);
             write_wrapped(f, "# ", line);
         }
     }
-    /* Notes that belong to no written key go in the header. */
-    static const char *const written[] = {
-        "W", "B", "K_M", "h", "L", "eta_tr", "tau_tr", "r_f", "b_f", "r_r",
-        "b_r", "d_f", "d_r", "h_s_f", "h_s_r", "delta_f", "delta_r",
-        "tyre_pressure_front", "tyre_pressure_rear"};
-    for (size_t i = 0; i < nnotes; i++) {
-        int match = 0;
-        for (size_t k = 0; k < sizeof written / sizeof written[0]; k++) {
-            size_t kl = strlen(written[k]);
-            if (!strncmp(notes[i], written[k], kl) && notes[i][kl] == ':')
-                match = 1;
-        }
-        if (!match)
-            write_wrapped(f, "# note: ", notes[i]);
-    }
+    write_header_notes(f, notes, nnotes);
 
     fprintf(f, "\n[tractor]\n");
     static const char *const tractor_keys[] = {"W", "B", "K_M", "h", "L",
@@ -183,13 +198,8 @@ static int write_soil(FILE *f, const drawbar_soil *s,
                "k_c and k_phi are SI only.\n");
     if (preset) {
         char line[512];
-        snprintf(line, sizeof line, "preset %s: %s", preset->name,
-                 preset->description ? preset->description : "");
-        write_wrapped(f, "# ", line);
-        if (preset->source) {
-            snprintf(line, sizeof line, "source: %s", preset->source);
-            write_wrapped(f, "# ", line);
-        }
+        write_preset_head(f, preset->name, preset->description,
+                          preset->source);
         if (preset->eta_tr > 0) {
             char num[40];
             dbi_format_exact(preset->eta_tr, num, sizeof num);
