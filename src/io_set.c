@@ -41,15 +41,25 @@ static int check_error(drawbar_error *err, const char *key, const char *value,
     return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s", msg);
 }
 
+/* value as a value of p, in range, into *v. */
+static int parse_value(const char *key, const drawbar_param *p,
+                       const char *value, double *v, drawbar_error *err)
+{
+    char msg[512];
+    if (dbi_param_value(p, value, v, msg, sizeof msg) != 0)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
+                             msg);
+    return DRAWBAR_OK;
+}
+
 static int set_soil_key(const char *key, const drawbar_param *p,
                         const char *value, drawbar_soil *soil,
                         drawbar_error *err)
 {
-    char msg[512];
     double v;
-    if (dbi_param_value(p, value, &v, msg, sizeof msg) != 0)
-        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
-                             msg);
+    if (parse_value(key, p, value, &v, err) != DRAWBAR_OK)
+        return DRAWBAR_EINVAL;
+    char msg[512];
     drawbar_soil trial = *soil;
     drawbar_soil_set(&trial, p->name, v);
     if (dbi_io_soil_check(&trial, msg, sizeof msg) != DRAWBAR_OK)
@@ -105,11 +115,10 @@ static int set_tractor_key(const char *key, const drawbar_param *p,
                            const char *value, drawbar_tractor *t,
                            drawbar_error *err)
 {
-    char msg[512];
     double v;
-    if (dbi_param_value(p, value, &v, msg, sizeof msg) != 0)
-        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, key, value, "%s",
-                             msg);
+    if (parse_value(key, p, value, &v, err) != DRAWBAR_OK)
+        return DRAWBAR_EINVAL;
+    char msg[512];
     drawbar_tractor trial = *t;
     if (drawbar_tractor_set(&trial, key, v) != DRAWBAR_OK) {
         dbi_derived_message(t, key, v, msg, sizeof msg);

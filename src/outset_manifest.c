@@ -99,25 +99,43 @@ static int parse_entry(char *v, char **name, unsigned long long *size,
     return dbi_outset_name_ok(*name) ? 0 : EINVAL;
 }
 
+/* name below dirfd opened for reading (O_RDONLY | O_CLOEXEC | flags);
+ * NULL with *e = errno on failure. */
+static FILE *open_read(int dirfd, const char *name, int flags, int *e)
+{
+    int fd = openat(dirfd, name, O_RDONLY | O_CLOEXEC | flags);
+    if (fd < 0) {
+        *e = errno;
+        return NULL;
+    }
+    FILE *f = fdopen(fd, "r");
+    if (f == NULL) {
+        *e = errno;
+        close(fd);
+    }
+    return f;
+}
+
+/* getline without the final newline; the length, or -1 at the end. */
+static ssize_t read_line(char **line, size_t *cap, FILE *f)
+{
+    ssize_t len = getline(line, cap, f);
+    if (len > 0 && (*line)[len - 1] == '\n')
+        (*line)[--len] = '\0';
+    return len;
+}
+
 int dbi_outset_read_manifest(int dirfd, const char *name,
                              dbi_outset_entry_fn fn, void *user)
 {
-    int fd = openat(dirfd, name, O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
-    if (fd < 0)
-        return errno;
-    FILE *f = fdopen(fd, "r");
-    if (f == NULL) {
-        int e = errno;
-        close(fd);
+    int e = 0;
+    FILE *f = open_read(dirfd, name, O_NOFOLLOW, &e);
+    if (f == NULL)
         return e;
-    }
     char *line = NULL;
     size_t cap = 0;
     ssize_t len;
-    int e = 0;
-    while (e == 0 && (len = getline(&line, &cap, f)) >= 0) {
-        if (len > 0 && line[len - 1] == '\n')
-            line[--len] = '\0';
+    while (e == 0 && (len = read_line(&line, &cap, f)) >= 0) {
         if (len == 0 || line[0] == '#')
             continue;
         char *eq = strstr(line, " = ");
@@ -191,21 +209,13 @@ static int move_in(const char *name, unsigned long long size, uint64_t sum,
 /* Remove the stale files the staged list names. */
 static int remove_stale(roll_state *r)
 {
-    int fd = openat(r->stagefd, DBI_OUTSET_REMOVE_LIST, O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return errno == ENOENT ? 0 : errno;
-    FILE *f = fdopen(fd, "r");
-    if (f == NULL) {
-        int e = errno;
-        close(fd);
-        return e;
-    }
+    int e = 0;
+    FILE *f = open_read(r->stagefd, DBI_OUTSET_REMOVE_LIST, 0, &e);
+    if (f == NULL)
+        return e == ENOENT ? 0 : e;
     char *line = NULL;
     size_t cap = 0;
-    ssize_t len;
-    while ((len = getline(&line, &cap, f)) >= 0) {
-        if (len > 0 && line[len - 1] == '\n')
-            line[--len] = '\0';
+    while (read_line(&line, &cap, f) >= 0) {
         if (dbi_outset_name_ok(line))
             (void)unlinkat(r->dirfd, line, 0); /* gone already: fine */
     }

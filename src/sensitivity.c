@@ -43,6 +43,23 @@ static void eff_of(const drawbar_tractor *t, double F, const double y[6], double
 }
 
 /* Rear slip at the unknowns u for tractor t: (2.8) in MFWD, u[3] in 2WD. */
+/* The total derivative of the efficiencies in a parameter q moved by +-h
+ * in tp and tm: the explicit part (central difference at fixed y) plus
+ * de_dy times dy (the change of y per unit q). */
+static void total_de(const drawbar_tractor *tp, const drawbar_tractor *tm,
+                     double h, double F, const double y[6],
+                     double de_dy[3][6], const double dy[6], double de_q[3])
+{
+    double ep[3], em[3];
+    eff_of(tp, F, y, ep);
+    eff_of(tm, F, y, em);
+    for (int i = 0; i < 3; i++) {
+        de_q[i] = (ep[i] - em[i]) / (2.0 * h);
+        for (int k = 0; k < 6; k++)
+            de_q[i] += de_dy[i][k] * dy[k];
+    }
+}
+
 static double rear_slip_of(const drawbar_tractor *t, const double *u)
 {
     return (dbi_eq_unknowns(t) == 4) ? u[3] : (1.0 + t->L) * u[0] - t->L;
@@ -150,14 +167,7 @@ static int gradient_run(drawbar_solver *ws, const drawbar_tractor *t,
             drawbar_tractor tp = *t, tm = *t;
             tp.L += h;
             tm.L -= h;
-            double ep[3], em[3];
-            eff_of(&tp, F, y, ep);
-            eff_of(&tm, F, y, em);
-            for (int i = 0; i < 3; i++) {
-                de_q[i] = (ep[i] - em[i]) / (2.0 * h);
-                for (int k = 0; k < 6; k++)
-                    de_q[i] += de_dy[i][k] * dy[k];
-            }
+            total_de(&tp, &tm, h, F, y, de_dy, dy, de_q);
         } else if (strcmp(names[n], "K_W") == 0 || strcmp(names[n], "r_f") == 0) {
             /* the front radius at fixed r_r: only the front wheels are
              * re-evaluated (central difference in r_f) */
@@ -178,14 +188,7 @@ static int gradient_run(drawbar_solver *ws, const drawbar_tractor *t,
             drawbar_tractor tp = *t, tm = *t;
             tp.r_f += h;
             tm.r_f -= h;
-            double ep[3], em[3];
-            eff_of(&tp, F, y, ep);
-            eff_of(&tm, F, y, em);
-            for (int i = 0; i < 3; i++) {
-                de_q[i] = (ep[i] - em[i]) / (2.0 * h);
-                for (int k = 0; k < 6; k++)
-                    de_q[i] += de_dy[i][k] * dy[k];
-            }
+            total_de(&tp, &tm, h, F, y, de_dy, dy, de_q);
             for (int i = 0; i < 4; i++)
                 dR[i] *= scale;
             for (int i = 0; i < 3; i++)
