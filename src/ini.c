@@ -98,26 +98,6 @@ void dbi_format_range(const drawbar_param *p, char *buf, size_t len)
              p->max, p->max_open ? ')' : ']', *unit ? " " : "", unit);
 }
 
-static int in_range(const drawbar_param *p, double v)
-{
-    if (!isfinite(v))
-        return 0;
-    if (p->min_open ? !(v > p->min) : !(v >= p->min))
-        return 0;
-    if (p->max_open ? !(v < p->max) : !(v <= p->max))
-        return 0;
-    return 1;
-}
-
-const drawbar_param *dbi_find_param(const drawbar_param *table, size_t n,
-                                    const char *name)
-{
-    for (size_t i = 0; i < n; i++)
-        if (strcmp(table[i].name, name) == 0)
-            return &table[i];
-    return NULL;
-}
-
 /* The value as written for an out-of-range message, with its SI value when
  * it was given in another unit ("-75 cm (= -0.75 m)"). */
 static void shown_value(const drawbar_param *p, const char *text, double v,
@@ -156,7 +136,7 @@ int dbi_param_value(const drawbar_param *p, const char *text, double *si,
     double v;
     if (dbi_quantity_parse(text, p->dimension, &v, msg, msglen) != 0)
         return -1;
-    if (!in_range(p, v)) {
+    if (!dbi_param_in_range(p, v)) {
         char range[96], shown[160];
         dbi_format_range(p, range, sizeof range);
         shown_value(p, text, v, shown, sizeof shown);

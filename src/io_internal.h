@@ -10,6 +10,7 @@
 
 #include "drawbar_io.h"
 #include "internal.h"
+#include "params.h"
 
 /* ---- units.c ------------------------------------------------------------ */
 
@@ -76,9 +77,6 @@ void dbi_format_exact(double x, char *buf, size_t len);
 
 /* "(0, 5] m" for the range of p. */
 void dbi_format_range(const drawbar_param *p, char *buf, size_t len);
-
-const drawbar_param *dbi_find_param(const drawbar_param *table, size_t n,
-                                    const char *name);
 
 /* Parse text as a value of p and check its range; on failure -1 and "what
  * is wrong and what is allowed" in msg. */

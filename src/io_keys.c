@@ -465,7 +465,7 @@ void dbi_derived_message(const drawbar_tractor *t, const char *name,
     }
     size_t n;
     const drawbar_param *table = drawbar_tractor_params(&n);
-    const drawbar_param *tp = target ? dbi_find_param(table, n, target) : NULL;
+    const drawbar_param *tp = target ? dbi_param_find(table, n, target) : NULL;
     if (!tp) {
         snprintf(msg, msglen, "%g cannot be applied to this tractor", value);
         return;

@@ -175,8 +175,8 @@ int drawbar_apply_set(const char *assignment, drawbar_tractor *t,
         only = rear;
         skey = key + 5;
     }
-    const drawbar_param *p = dbi_find_param(sp, ns, skey);
-    if (only || (p && !dbi_find_param(tp, nt, key))) {
+    const drawbar_param *p = dbi_param_find(sp, ns, skey);
+    if (only || (p && !dbi_param_find(tp, nt, key))) {
         if (!p)
             return unknown_soil_key(key, skey, sp, ns, err);
         if (only)
@@ -191,7 +191,7 @@ int drawbar_apply_set(const char *assignment, drawbar_tractor *t,
         *rear = r2;
         return DRAWBAR_OK;
     }
-    p = dbi_find_param(tp, nt, key);
+    p = dbi_param_find(tp, nt, key);
     if (!p)
         return unknown_key(key, err);
     return set_tractor_key(key, p, value, t, err);

@@ -151,7 +151,7 @@ static int write_tractor(FILE *f, const drawbar_tractor *t,
     static const char *const tractor_keys[] = {"W", "B", "K_M", "h", "L",
                                                "eta_tr", "tau_tr"};
     for (size_t k = 0; k < sizeof tractor_keys / sizeof tractor_keys[0]; k++) {
-        const drawbar_param *p = dbi_find_param(table, n, tractor_keys[k]);
+        const drawbar_param *p = dbi_param_find(table, n, tractor_keys[k]);
         double v;
         drawbar_tractor_get(t, tractor_keys[k], &v);
         write_key(f, p, tractor_keys[k], v, notes, used);
@@ -178,7 +178,7 @@ static int write_tractor(FILE *f, const drawbar_tractor *t,
             /* the optional tyre keys only when given (0: derived) */
             if (k >= 2 && v == 0.0)
                 continue;
-            write_key(f, dbi_find_param(table, n, pn), dbi_tyre_keys[k].key, v, notes,
+            write_key(f, dbi_param_find(table, n, pn), dbi_tyre_keys[k].key, v, notes,
                       used);
         }
     }

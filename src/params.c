@@ -27,6 +27,19 @@ int dbi_name_index(const char *const *names, int n, const char *name)
     return -1;
 }
 
+const void *dbi_record_find(const void *records, size_t n, size_t size,
+                            const char *name)
+{
+    for (size_t i = 0; name && i < n; i++) {
+        const char *rec = (const char *)records + i * size;
+        const char *rname;
+        memcpy(&rname, rec, sizeof rname);
+        if (strcmp(rname, name) == 0)
+            return rec;
+    }
+    return NULL;
+}
+
 int dbi_param_lookup(const dbi_param_table *t, const char *name,
                      size_t *index)
 {

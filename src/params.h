@@ -30,6 +30,12 @@ const drawbar_param *dbi_param_find(const drawbar_param *params, size_t n,
  * models or the calibration channels), -1 when absent or NULL. */
 int dbi_name_index(const char *const *names, int n, const char *name);
 
+/* The record named name in a table of n records of size bytes whose first
+ * member is their name (const char *), as the preset tables; NULL when
+ * absent or NULL. */
+const void *dbi_record_find(const void *records, size_t n, size_t size,
+                            const char *name);
+
 /* Index of name in the table into *index; 1 when found, 0 when not. */
 int dbi_param_lookup(const dbi_param_table *t, const char *name,
                      size_t *index);

@@ -193,13 +193,11 @@ const drawbar_soil_preset *drawbar_soil_presets(size_t *count)
 
 int drawbar_soil_preset_get(const char *name, drawbar_soil *soil)
 {
-    if (!name || !soil)
+    const drawbar_soil_preset *p = dbi_record_find(
+        soil_presets, sizeof soil_presets / sizeof soil_presets[0],
+        sizeof soil_presets[0], name);
+    if (!p || !soil)
         return DRAWBAR_EUNKNOWN;
-    for (size_t i = 0; i < sizeof soil_presets / sizeof soil_presets[0]; i++) {
-        if (strcmp(soil_presets[i].name, name) == 0) {
-            *soil = soil_presets[i].soil;
-            return DRAWBAR_OK;
-        }
-    }
-    return DRAWBAR_EUNKNOWN;
+    *soil = p->soil;
+    return DRAWBAR_OK;
 }

@@ -408,14 +408,11 @@ const drawbar_tractor_preset *drawbar_tractor_presets(size_t *count)
 
 int drawbar_tractor_preset_get(const char *name, drawbar_tractor *t)
 {
-    if (!name || !t)
+    const drawbar_tractor_preset *p = dbi_record_find(
+        tractor_presets, sizeof tractor_presets / sizeof tractor_presets[0],
+        sizeof tractor_presets[0], name);
+    if (!p || !t)
         return DRAWBAR_EUNKNOWN;
-    for (size_t i = 0; i < sizeof tractor_presets / sizeof tractor_presets[0];
-         i++) {
-        if (strcmp(tractor_presets[i].name, name) == 0) {
-            *t = tractor_presets[i].tractor;
-            return DRAWBAR_OK;
-        }
-    }
-    return DRAWBAR_EUNKNOWN;
+    *t = p->tractor;
+    return DRAWBAR_OK;
 }
