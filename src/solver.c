@@ -25,32 +25,39 @@ void drawbar_options_default(drawbar_options *opts)
     opts->method = DRAWBAR_METHOD_NEWTON;
 }
 
+/* "%d is not between lo and hi (what)" unless lo <= v <= hi. */
+static int int_option(drawbar_error *err, const char *key, int v, int lo,
+                      int hi, const char *what)
+{
+    if (v >= lo && v <= hi)
+        return DRAWBAR_OK;
+    return dbi_error_num(err, DRAWBAR_EINVAL, key, v,
+                         "%d is not between %d and %d (%s)", v, lo, hi, what);
+}
+
 int drawbar_options_check(const drawbar_options *o, drawbar_error *err)
 {
     if (!o)
         return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, "options", NULL,
                              "no solver options given (NULL pointer)");
-    if (o->quad_nodes < 2 || o->quad_nodes > DRAWBAR_QUAD_MAX)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "quad_nodes", o->quad_nodes,
-                             "%d is not between 2 and 256 (Gauss-Legendre "
-                             "nodes per piece of the contact arc)", o->quad_nodes);
-    if (o->quad_power < 1 || o->quad_power > 8)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "quad_power", o->quad_power,
-                             "%d is not between 1 and 8 (the end-point "
-                             "substitution exponent)", o->quad_power);
-    if (!(o->tol >= 1e-15 && o->tol <= 1e-3))
-        return dbi_error_num(err, DRAWBAR_EINVAL, "tol", o->tol,
-                             "%g is not between 1e-15 and 1e-3 (the scaled "
-                             "residual tolerance)", o->tol);
-    if (o->max_iter < 1 || o->max_iter > 10000)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "max_iter", o->max_iter,
-                             "%d is not between 1 and 10000 (Newton iterations "
-                             "per attempt)", o->max_iter);
-    if ((int)o->method != DRAWBAR_METHOD_NEWTON && (int)o->method != DRAWBAR_METHOD_HYBRJ)
-        return dbi_error_num(err, DRAWBAR_EINVAL, "method", (int)o->method,
-                             "%d is neither DRAWBAR_METHOD_NEWTON nor "
-                             "DRAWBAR_METHOD_HYBRJ", (int)o->method);
-    return DRAWBAR_OK;
+    int rc = int_option(err, "quad_nodes", o->quad_nodes, 2, DRAWBAR_QUAD_MAX,
+                        "Gauss-Legendre nodes per piece of the contact arc");
+    if (rc == DRAWBAR_OK)
+        rc = int_option(err, "quad_power", o->quad_power, 1, 8,
+                        "the end-point substitution exponent");
+    if (rc == DRAWBAR_OK && !(o->tol >= 1e-15 && o->tol <= 1e-3))
+        rc = dbi_error_num(err, DRAWBAR_EINVAL, "tol", o->tol,
+                           "%g is not between 1e-15 and 1e-3 (the scaled "
+                           "residual tolerance)", o->tol);
+    if (rc == DRAWBAR_OK)
+        rc = int_option(err, "max_iter", o->max_iter, 1, 10000,
+                        "Newton iterations per attempt");
+    if (rc == DRAWBAR_OK && (int)o->method != DRAWBAR_METHOD_NEWTON
+        && (int)o->method != DRAWBAR_METHOD_HYBRJ)
+        rc = dbi_error_num(err, DRAWBAR_EINVAL, "method", (int)o->method,
+                           "%d is neither DRAWBAR_METHOD_NEWTON nor "
+                           "DRAWBAR_METHOD_HYBRJ", (int)o->method);
+    return rc;
 }
 
 /*
