@@ -280,6 +280,21 @@ static int parse_list(const parsed *p, int line, const char *key,
     return n;
 }
 
+/* The lists "speeds" (vs, at line ls; rad/s) and "torques" (vt, line lt;
+ * N m) of a section, at most max values each, into omega (*n) and torque
+ * (*m); -1 with err filled on failure. */
+static int parse_speeds_torques(const parsed *p, int ls, const char *vs,
+                                double *omega, int lt, const char *vt,
+                                double *torque, int max, int *n, int *m,
+                                drawbar_error *err)
+{
+    *n = parse_list(p, ls, "speeds", vs, "angular_speed", omega, max, err);
+    if (*n < 0)
+        return -1;
+    *m = parse_list(p, lt, "torques", vt, "torque", torque, max, err);
+    return *m < 0 ? -1 : 0;
+}
+
 static int parse_one(const parsed *p, int line, const char *key,
                      const char *text, const char *dimension, double *out,
                      drawbar_error *err)
@@ -374,13 +389,9 @@ static int read_curve(const parsed *p, drawbar_engine *e, drawbar_error *err)
         dbi_io_ferr(err, f, p->sec_line[S_ENGINE], vs ? "torques" : "speeds", "missing key in [engine]: the full-load curve needs speeds and torques");
         return -1;
     }
-    int n = parse_list(p, ls, "speeds", vs, "angular_speed", e->omega,
-                       DRAWBAR_ENGINE_MAX_POINTS, err);
-    if (n < 0)
-        return -1;
-    int m = parse_list(p, lt, "torques", vt, "torque", e->torque,
-                       DRAWBAR_ENGINE_MAX_POINTS, err);
-    if (m < 0)
+    int n, m;
+    if (parse_speeds_torques(p, ls, vs, e->omega, lt, vt, e->torque,
+                             DRAWBAR_ENGINE_MAX_POINTS, &n, &m, err))
         return -1;
     if (n != m || n < 2) {
         dbi_io_ferr(err, f, lt, "torques", "%d values for %d speeds: give one torque per speed, at least 2", m, n);
@@ -544,13 +555,10 @@ static int read_fuel(const parsed *p, drawbar_engine *e, drawbar_error *err)
         dbi_io_ferr(err, f, p->sec_line[S_FUEL], vfs ? "torques" : "speeds", "missing key in [fuel]: a fuel map needs speeds, torques and one sfc_N row per speed");
         return -1;
     }
-    int ns = parse_list(p, lfs, "speeds", vfs, "angular_speed", e->map_omega,
-                        DRAWBAR_FUEL_MAP_MAX, err);
-    if (ns < 0)
-        return -1;
-    int nt = parse_list(p, lft, "torques", vft, "torque", e->map_torque,
-                        DRAWBAR_FUEL_MAP_MAX, err);
-    if (nt < 0)
+    int ns, nt;
+    if (parse_speeds_torques(p, lfs, vfs, e->map_omega, lft, vft,
+                             e->map_torque, DRAWBAR_FUEL_MAP_MAX, &ns, &nt,
+                             err))
         return -1;
     e->map_nomega = ns;
     e->map_ntorque = nt;
