@@ -143,6 +143,9 @@ int drawbar_soil_check(const drawbar_soil *soil, drawbar_error *err)
  * together with the transmission efficiency eta_tr of the tractor tested on
  * them; c_3 is not listed for them and takes the thesis's -0.125
  * (section 2.1.2). */
+#define FITTED_SOURCE(table)                                              \
+    "Regazzi 2019, Table " table " (fitted); c_3 = -0.125 from section "   \
+    "2.1.2; CI assumed (not in the thesis)"
 static const drawbar_soil_preset soil_presets[] = {
     {"lete-sand", "LETE sand, used for the design study",
      "Regazzi 2019, Table 2.1 (Wong's LETE sand); CI = 600 kPa assumed "
@@ -151,38 +154,35 @@ static const drawbar_soil_preset soil_presets[] = {
       .j_0 = 0.0115, .c_1 = 0.200, .c_2 = 0.300, .c_3 = -0.125,
       .CI = 6.0e5}},
     {"tilled-clayey-loam", "tilled clayey loam (Case IH Maxxum 115 tests)",
-     "Regazzi 2019, Table 3.1 (fitted); c_3 = -0.125 from section 2.1.2; "
-     "CI assumed (not in the thesis)",
+     FITTED_SOURCE("3.1"),
      0.8600,
      {.n = 1.1815, .k_c = 1.2981e6, .k_phi = 5.1746e6, .c = 4.7231e4,
       .phi = 0.8047, .j_0 = 0.0950, .c_1 = 0.4840, .c_2 = 0.4665,
       .c_3 = -0.125,
       .CI = 9.0e5}},
     {"tilled-loam", "tilled loam (Case IH Maxxum 115 tests)",
-     "Regazzi 2019, Table 3.1 (fitted); c_3 = -0.125 from section 2.1.2; "
-     "CI assumed (not in the thesis)",
+     FITTED_SOURCE("3.1"),
      0.8668,
      {.n = 1.1600, .k_c = 7.6195e5, .k_phi = 1.8379e6, .c = 4.0580e4,
       .phi = 0.7328, .j_0 = 0.0886, .c_1 = 0.4546, .c_2 = 0.2900,
       .c_3 = -0.125,
       .CI = 8.0e5}},
     {"untilled-loam", "untilled loam (Case IH Maxxum 115 tests)",
-     "Regazzi 2019, Table 3.1 (fitted); c_3 = -0.125 from section 2.1.2; "
-     "CI assumed (not in the thesis)",
+     FITTED_SOURCE("3.1"),
      0.8742,
      {.n = 1.1632, .k_c = 1.7267e6, .k_phi = 5.2433e6, .c = 3.4818e4,
       .phi = 0.7712, .j_0 = 0.0789, .c_1 = 0.4235, .c_2 = 0.2588,
       .c_3 = -0.125,
       .CI = 1.5e6}},
     {"light-tilled-loam", "light-tilled loam (New Holland T7-260 tests)",
-     "Regazzi 2019, Table 3.3 (fitted); c_3 = -0.125 from section 2.1.2; "
-     "CI assumed (not in the thesis)",
+     FITTED_SOURCE("3.3"),
      0.8843,
      {.n = 1.1760, .k_c = 1.2072e6, .k_phi = 2.5987e6, .c = 2.7919e4,
       .phi = 0.7518, .j_0 = 0.0628, .c_1 = 0.4176, .c_2 = 0.2077,
       .c_3 = -0.125,
       .CI = 1.0e6}},
 };
+#undef FITTED_SOURCE
 
 const drawbar_soil_preset *drawbar_soil_presets(size_t *count)
 {
