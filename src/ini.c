@@ -98,26 +98,6 @@ void dbi_format_range(const drawbar_param *p, char *buf, size_t len)
              p->max, p->max_open ? ')' : ']', *unit ? " " : "", unit);
 }
 
-static int in_range(const drawbar_param *p, double v)
-{
-    if (!isfinite(v))
-        return 0;
-    if (p->min_open ? !(v > p->min) : !(v >= p->min))
-        return 0;
-    if (p->max_open ? !(v < p->max) : !(v <= p->max))
-        return 0;
-    return 1;
-}
-
-const drawbar_param *dbi_find_param(const drawbar_param *table, size_t n,
-                                    const char *name)
-{
-    for (size_t i = 0; i < n; i++)
-        if (strcmp(table[i].name, name) == 0)
-            return &table[i];
-    return NULL;
-}
-
 /* The value as written for an out-of-range message, with its SI value when
  * it was given in another unit ("-75 cm (= -0.75 m)"). */
 static void shown_value(const drawbar_param *p, const char *text, double v,
@@ -156,7 +136,7 @@ int dbi_param_value(const drawbar_param *p, const char *text, double *si,
     double v;
     if (dbi_quantity_parse(text, p->dimension, &v, msg, msglen) != 0)
         return -1;
-    if (!in_range(p, v)) {
+    if (!dbi_param_in_range(p, v)) {
         char range[96], shown[160];
         dbi_format_range(p, range, sizeof range);
         shown_value(p, text, v, shown, sizeof shown);
@@ -308,7 +288,7 @@ static int valid_utf8(const unsigned char *s, size_t n, size_t *bad)
     return 1;
 }
 
-static char *trim(char *s)
+char *dbi_ini_trim(char *s)
 {
     while (*s == ' ' || *s == '\t')
         s++;
@@ -335,7 +315,7 @@ static int header_line(const dbi_ini_doc *d, char *s, int line,
                              "unexpected text '%.40s' after the section "
                              "header", after);
     *close = '\0';
-    return d->section(d->user, trim(s + 1), line, err);
+    return d->section(d->user, dbi_ini_trim(s + 1), line, err);
 }
 
 /* One "key = value" line (or a syntax error). */
@@ -348,14 +328,14 @@ static int key_line(const dbi_ini_doc *d, char *s, int line, int in_section,
                              "syntax error: expected 'key = value', "
                              "'[section]' or a comment starting with ; or #");
     *eq = '\0';
-    char *key = trim(s), *val = eq + 1;
+    char *key = dbi_ini_trim(s), *val = eq + 1;
     for (char *c = val; *c; c++) {
         if (*c == ';' && c > val && (c[-1] == ' ' || c[-1] == '\t')) {
             *c = '\0'; /* " ; comment" after the value */
             break;
         }
     }
-    val = trim(val);
+    val = dbi_ini_trim(val);
     if (!*key)
         return dbi_error_set(err, DRAWBAR_EINVAL, d->file, line, NULL, val,
                              "missing key name before '='");
@@ -411,7 +391,7 @@ int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err)
         char *t = buf;
         if (line == 1 && strncmp(t, "\xEF\xBB\xBF", 3) == 0)
             t += 3; /* a byte order mark */
-        t = trim(t);
+        t = dbi_ini_trim(t);
         if (!*t || *t == ';' || *t == '#')
             continue;
         if (*t == '[') {

@@ -10,6 +10,7 @@
 
 #include "drawbar_io.h"
 #include "internal.h"
+#include "params.h"
 
 /* ---- units.c ------------------------------------------------------------ */
 
@@ -48,6 +49,10 @@ typedef struct {
  */
 int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err);
 
+/* s without its leading and trailing blanks and tabs (the end is cut in
+ * place). */
+char *dbi_ini_trim(char *s);
+
 /* Read a whole file into a malloc'ed buffer (at most DRAWBAR_IO_FILE_MAX
  * bytes; *len gets its size).  what ("tractor", "soil") names the file kind
  * in messages.  Returns DRAWBAR_OK or a status with err filled. */
@@ -73,9 +78,6 @@ void dbi_format_exact(double x, char *buf, size_t len);
 /* "(0, 5] m" for the range of p. */
 void dbi_format_range(const drawbar_param *p, char *buf, size_t len);
 
-const drawbar_param *dbi_find_param(const drawbar_param *table, size_t n,
-                                    const char *name);
-
 /* Parse text as a value of p and check its range; on failure -1 and "what
  * is wrong and what is allowed" in msg. */
 int dbi_param_value(const drawbar_param *p, const char *text, double *si,
@@ -91,6 +93,11 @@ int dbi_io_gearbox_check(const drawbar_gearbox *g, const drawbar_tractor *t,
 int dbi_io_implement_check(const drawbar_implement *imp, char *msg, size_t n);
 
 /* ---- io_engine.c: [engine], [gearbox], [fuel] and [implement] ------------- */
+
+/* dbi_error_set with DRAWBAR_EINVAL and no value. */
+int dbi_io_ferr(drawbar_error *err, const char *file, int line,
+                const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 typedef struct dbi_engine_raw dbi_engine_raw;
 
