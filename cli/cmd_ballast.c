@@ -30,7 +30,6 @@
 
 #include "cmd_study.h"
 #include "commands.h"
-#include "units.h"
 
 static const char ballast_usage[] =
     "Usage: drawbar ballast [--tractor NAME|FILE] [--soil NAME|FILE]\n"
@@ -78,26 +77,6 @@ static const char ballast_usage[] =
     "Exit status: 0 ok, 2 bad input (also a tyre table that cannot carry the\n"
     "wheel load), 3 no equilibrium at any split, 4 the solver did not\n"
     "converge.\n";
-
-/* A tyre table of --tyre-table-front / --tyre-table-rear. */
-static int parse_tyre_table(const char *text, drawbar_tyre_load_table *tb,
-                            char *err, size_t errlen)
-{
-    drawbar_error e = DRAWBAR_ERROR_INIT;
-    if (drawbar_tyre_table_parse(text, tb, &e) == DRAWBAR_OK)
-        return 0;
-    cli_copy_msg(err, errlen, e.message);
-    return -1;
-}
-
-static int parse_opt(cli_args *a, const char *opt, const char *text,
-                     const char *dim, double *v)
-{
-    char e[256];
-    if (cli_parse_quantity(text, dim, v, e, sizeof e) != 0)
-        return cli_usage_error(a, "%s: %s", opt, e);
-    return 0;
-}
 
 static void row(const char *what, const drawbar_tractor *t, int status,
                 const drawbar_point *p)
@@ -299,21 +278,26 @@ static int ballast_options(ballast_run *R)
     drawbar_ballast_options_default(o);
     apply_ballast_section(R);
     for (int k = 0; k < 2; k++) {
-        char te[256];
+        drawbar_error e = DRAWBAR_ERROR_INIT;
         const char *opt = k ? "--tyre-table-rear" : "--tyre-table-front";
         if (R->table_arg[k]
-            && parse_tyre_table(R->table_arg[k], &R->po.table[k], te, sizeof te))
-            return cli_usage_error(a, "%s: %s", opt, te);
+            && drawbar_tyre_table_parse(R->table_arg[k], &R->po.table[k], &e))
+            return cli_usage_error(a, "%s: %s", opt, e.message);
     }
-    if ((R->front_arg && parse_opt(a, "--front-carrier", R->front_arg,
-                                   "length", &o->front_arm))
-        || (R->rear_arg && parse_opt(a, "--rear-ballast", R->rear_arg,
-                                     "length", &o->rear_arm))
-        || (R->max_arg && parse_opt(a, "--max-mass", R->max_arg, "mass",
-                                    &o->max_mass))
-        || (R->share_arg && parse_opt(a, "--min-front-share", R->share_arg,
-                                      "ratio", &o->min_front_share)))
-        return CLI_EXIT_USAGE;
+    const struct {
+        const char *opt, *text, *dimension;
+        double *value;
+    } q[] = {
+        {"--front-carrier", R->front_arg, "length", &o->front_arm},
+        {"--rear-ballast", R->rear_arg, "length", &o->rear_arm},
+        {"--max-mass", R->max_arg, "mass", &o->max_mass},
+        {"--min-front-share", R->share_arg, "ratio", &o->min_front_share},
+    };
+    for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
+        if (q[i].text && (status = cli_quantity_option(a, q[i].opt, q[i].text,
+                                                       q[i].dimension,
+                                                       q[i].value)) >= 0)
+            return status;
     if (!(o->front_arm >= 0.0) || !(o->rear_arm >= 0.0))
         return cli_usage_error(a, "ballast positions must be distances >= 0 "
                                "(ahead of the front axle, behind the rear)");
@@ -328,9 +312,9 @@ static int ballast_options(ballast_run *R)
 static int load_ballast_inputs(ballast_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
-    char err[256];
-    if (cli_parse_pull(R->pull_arg, t->W, &R->F, err, sizeof err) != 0)
-        return cli_usage_error(&R->a, "--pull: %s", err);
+    int pr = cli_pull_option(&R->a, "--pull", R->pull_arg, t->W, &R->F);
+    if (pr >= 0)
+        return pr;
     if (!(R->F > 0.0))
         return cli_usage_error(&R->a, "--pull: must be positive");
     if (R->o.max_mass > 0.0 && R->o.max_mass < t->W / DRAWBAR_G - 1e-9)

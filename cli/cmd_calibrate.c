@@ -1,6 +1,6 @@
 /*
  * cmd_calibrate.c -- "drawbar calibrate" and "drawbar validate" (MODEL.md
- * section 8): read test data (testdata.h), map tests to tractors, fit the
+ * section 8): read test data (drawbar_testdata_read_path), map tests to tractors, fit the
  * chosen soil parameters and eta_tr (drawbar_calib_fit) or only evaluate
  * them (drawbar_calib_validate), print the report and write DIR/soil.ini,
  * DIR/fit.csv, DIR/validation.csv and three figures per test.
@@ -24,8 +24,6 @@
 #include "outfile.h"
 #include "plot.h"
 #include "plot_calibration.h"
-#include "testdata.h"
-#include "units.h"
 
 #define MAX_TESTS 32
 #define MAX_OPT 64
@@ -126,7 +124,7 @@ typedef struct {
     const cli_args *a;
     unsigned mask;
     int kind;
-    const cli_testdata *d;
+    const drawbar_testdata *d;
 } list_ctx;
 
 static int fit_name(void *user, const char *name)
@@ -161,22 +159,22 @@ static int fit_name(void *user, const char *name)
 static int channel_column(int ch)
 {
     switch (ch) {
-    case DRAWBAR_CH_ETA_T: return CLI_COL_ETA_T;
-    case DRAWBAR_CH_S_F: return CLI_COL_S_F;
-    case DRAWBAR_CH_S_R: return CLI_COL_S_R;
-    case DRAWBAR_CH_K_T: return CLI_COL_K_T;
-    case DRAWBAR_CH_M_F: return CLI_COL_M_F;
-    case DRAWBAR_CH_M_R: return CLI_COL_M_R;
-    case DRAWBAR_CH_H: return CLI_COL_H;
-    case DRAWBAR_CH_M: return CLI_COL_M;
-    default: return CLI_COL_Z;
+    case DRAWBAR_CH_ETA_T: return DRAWBAR_COL_ETA_T;
+    case DRAWBAR_CH_S_F: return DRAWBAR_COL_S_F;
+    case DRAWBAR_CH_S_R: return DRAWBAR_COL_S_R;
+    case DRAWBAR_CH_K_T: return DRAWBAR_COL_K_T;
+    case DRAWBAR_CH_M_F: return DRAWBAR_COL_M_F;
+    case DRAWBAR_CH_M_R: return DRAWBAR_COL_M_R;
+    case DRAWBAR_CH_H: return DRAWBAR_COL_H;
+    case DRAWBAR_CH_M: return DRAWBAR_COL_M;
+    default: return DRAWBAR_COL_Z;
     }
 }
 
-static int channel_in_data(const cli_testdata *d, int ch)
+static int channel_in_data(const drawbar_testdata *d, int ch)
 {
     if (ch == DRAWBAR_CH_ETA_T)
-        return d->has[CLI_COL_ETA_T] || d->has[CLI_COL_V];
+        return d->has[DRAWBAR_COL_ETA_T] || d->has[DRAWBAR_COL_V];
     return d->has[channel_column(ch)];
 }
 
@@ -243,9 +241,9 @@ static void csv_num(FILE *f, double x)
 typedef struct {
     options o;
     int kind;
-    cli_testdata d;
+    drawbar_testdata d;
     int ntests;
-    char ids[MAX_TESTS][CLI_TEST_ID_MAX];
+    char ids[MAX_TESTS][DRAWBAR_TEST_ID_MAX];
     const char *tractor_names[MAX_TESTS];
     drawbar_tractor tractors[MAX_TESTS];
     drawbar_soil soil;
@@ -363,7 +361,7 @@ static int load_tractors(run *R, cli_args *a)
             break;
         }
         const char *eq = strchr(v, '=');
-        char id[CLI_TEST_ID_MAX];
+        char id[DRAWBAR_TEST_ID_MAX];
         size_t l = (size_t)(eq - v);
         if (l == 0 || l >= sizeof id)
             return cli_usage_error(a, "--tractor '%s': expected ID=NAME|FILE", v);
@@ -414,7 +412,7 @@ static int build_obs(run *R)
         return CLI_EXIT_INTERNAL;
     }
     for (size_t i = 0; i < R->d.n; i++) {
-        const cli_data_row *row = &R->d.rows[i];
+        const drawbar_data_row *row = &R->d.rows[i];
         drawbar_calib_obs *ob = &R->obs[i];
         int t = 0;
         if (R->d.has_test)
@@ -426,25 +424,25 @@ static int build_obs(run *R)
             ob->y[ch] = NAN;
         ob->F_DP = ob->V = ob->s = NAN;
         if (R->kind == DRAWBAR_CALIB_TRACTOR) {
-            ob->F_DP = R->d.has[CLI_COL_F_DP] ? row->v[CLI_COL_F_DP]
-                     : row->v[CLI_COL_F_DP_OVER_W] * R->tractors[t].W;
+            ob->F_DP = R->d.has[DRAWBAR_COL_F_DP] ? row->v[DRAWBAR_COL_F_DP]
+                     : row->v[DRAWBAR_COL_F_DP_OVER_W] * R->tractors[t].W;
             drawbar_error de = DRAWBAR_ERROR_INIT;
             if (drawbar_testdata_eta_T(&R->d, row, R->tractors[t].W,
                                        &ob->y[DRAWBAR_CH_ETA_T], &de)) {
                 cli_error_msg("%s", de.message);
                 return CLI_EXIT_USAGE;
             }
-            ob->y[DRAWBAR_CH_S_F] = row->v[CLI_COL_S_F];
-            ob->y[DRAWBAR_CH_S_R] = row->v[CLI_COL_S_R];
-            ob->y[DRAWBAR_CH_K_T] = row->v[CLI_COL_K_T];
-            ob->y[DRAWBAR_CH_M_F] = row->v[CLI_COL_M_F];
-            ob->y[DRAWBAR_CH_M_R] = row->v[CLI_COL_M_R];
+            ob->y[DRAWBAR_CH_S_F] = row->v[DRAWBAR_COL_S_F];
+            ob->y[DRAWBAR_CH_S_R] = row->v[DRAWBAR_COL_S_R];
+            ob->y[DRAWBAR_CH_K_T] = row->v[DRAWBAR_COL_K_T];
+            ob->y[DRAWBAR_CH_M_F] = row->v[DRAWBAR_COL_M_F];
+            ob->y[DRAWBAR_CH_M_R] = row->v[DRAWBAR_COL_M_R];
         } else {
-            ob->V = row->v[CLI_COL_W];
-            ob->s = row->v[CLI_COL_S];
-            ob->y[DRAWBAR_CH_H] = row->v[CLI_COL_H];
-            ob->y[DRAWBAR_CH_M] = row->v[CLI_COL_M];
-            ob->y[DRAWBAR_CH_Z] = row->v[CLI_COL_Z];
+            ob->V = row->v[DRAWBAR_COL_W];
+            ob->s = row->v[DRAWBAR_COL_S];
+            ob->y[DRAWBAR_CH_H] = row->v[DRAWBAR_COL_H];
+            ob->y[DRAWBAR_CH_M] = row->v[DRAWBAR_COL_M];
+            ob->y[DRAWBAR_CH_Z] = row->v[DRAWBAR_COL_Z];
         }
     }
     return CLI_EXIT_OK;
@@ -454,7 +452,6 @@ static int build_obs(run *R)
 static int prepare_kind(run *R, cli_args *a)
 {
     options *o = &R->o;
-    char err[1024];
     if (!o->data)
         return cli_usage_error(a, "--data is required (see '%s --help')", a->cmd);
     R->kind = (o->radius || o->width) ? DRAWBAR_CALIB_WHEEL : DRAWBAR_CALIB_TRACTOR;
@@ -466,10 +463,10 @@ static int prepare_kind(run *R, cli_args *a)
     if (!o->radius || !o->width)
         return cli_usage_error(a, "single-wheel data need both --radius and "
                                "--width");
-    if (cli_parse_quantity(o->radius, "length", &R->r, err, sizeof err) != 0)
-        return cli_usage_error(a, "--radius: %s", err);
-    if (cli_parse_quantity(o->width, "length", &R->b, err, sizeof err) != 0)
-        return cli_usage_error(a, "--width: %s", err);
+    int pr;
+    if ((pr = cli_quantity_option(a, "--radius", o->radius, "length", &R->r)) >= 0
+        || (pr = cli_quantity_option(a, "--width", o->width, "length", &R->b)) >= 0)
+        return pr;
     if (!(R->r > 0) || !(R->b > 0))
         return cli_usage_error(a, "--radius and --width must be positive");
     return -1;
@@ -496,11 +493,12 @@ static int prepare_plots(run *R, cli_args *a)
 /* The data file and its tests. */
 static int read_data(run *R)
 {
-    char err[1024];
-    if (cli_testdata_read(R->o.data, R->kind == DRAWBAR_CALIB_TRACTOR
-                                         ? CLI_DATA_TRACTOR : CLI_DATA_WHEEL,
-                          &R->d, err, sizeof err) != 0) {
-        cli_error_msg("%s", err);
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_testdata_read_path(R->o.data, R->kind == DRAWBAR_CALIB_TRACTOR
+                                                  ? DRAWBAR_DATA_TRACTOR
+                                                  : DRAWBAR_DATA_WHEEL,
+                                   &R->d, &e) != DRAWBAR_OK) {
+        cli_error_msg("%s", e.message);
         return CLI_EXIT_USAGE;
     }
     if (R->d.has_test) {
@@ -663,7 +661,6 @@ static int parse_scales(run *R, cli_args *a)
 /* --bounds PARAM=LO:HI. */
 static int parse_bounds(run *R, cli_args *a)
 {
-    char err[1024];
     for (int i = 0; i < R->o.nbounds; i++) {
         const char *v = R->o.bounds[i], *val;
         char name[32];
@@ -678,11 +675,14 @@ static int parse_bounds(run *R, cli_args *a)
             return cli_usage_error(a, "--bounds '%s': expected PARAM=LO:HI", v);
         memcpy(lo_s, val, (size_t)(colon - val));
         lo_s[colon - val] = '\0';
+        char label[48];
+        snprintf(label, sizeof label, "--bounds %s", name);
         double lo, hi;
-        if (cli_parse_quantity(lo_s, param_dimension(k), &lo, err, sizeof err) != 0
-            || cli_parse_quantity(colon + 1, param_dimension(k), &hi, err,
-                                  sizeof err) != 0)
-            return cli_usage_error(a, "--bounds %s: %s", name, err);
+        int pr;
+        if ((pr = cli_quantity_option(a, label, lo_s, param_dimension(k), &lo)) >= 0
+            || (pr = cli_quantity_option(a, label, colon + 1, param_dimension(k),
+                                         &hi)) >= 0)
+            return pr;
         R->spec.lower[k] = lo;
         R->spec.upper[k] = hi;
     }
@@ -1186,7 +1186,7 @@ static int write_outputs(const run *R)
 
 static void run_free(run *R)
 {
-    cli_testdata_free(&R->d);
+    drawbar_testdata_free(&R->d);
     free(R->obs);
     drawbar_calib_result_free(&R->res);
 }

@@ -15,7 +15,6 @@
 #include "drawbar_io.h"
 #include "output.h"
 #include "plot.h"
-#include "units.h"
 
 const char cli_setup_help[] =
     "  --tractor NAME|FILE     tractor preset or INI file (default: standard)\n"
@@ -237,17 +236,6 @@ int cli_status_exit_e(int status, const char *what, const drawbar_error *e)
     }
 }
 
-int cli_parse_pull(const char *text, double W, double *F, char *err,
-                   size_t errlen)
-{
-    drawbar_error e = DRAWBAR_ERROR_INIT;
-    if (drawbar_pull_parse(text, W, F, &e) == DRAWBAR_OK)
-        return 0;
-    if (err && errlen)
-        cli_copy_msg(err, errlen, e.message);
-    return -1;
-}
-
 int cli_finish_stdout(int status)
 {
     errno = 0;
@@ -304,10 +292,17 @@ void cli_no_equilibrium(const drawbar_tractor *t, double F,
 static int take_option(cli_args *a, const cli_opt *opts)
 {
     const cli_opt *o = opts;
-    while (o->name && !cli_args_is(a, o->name))
+    while (o->name && (a->positional ? o->name[0] != '\0'
+                                     : !cli_args_is(a, o->name)))
         o++;
     if (!o->name)
         return 0;
+    if (a->positional) {
+        if (*o->count >= o->max)
+            return 0;
+        o->value[(*o->count)++] = a->arg;
+        return 1;
+    }
     if (!o->value) {
         if (cli_args_flag(a))
             return -1;
@@ -374,12 +369,30 @@ int cli_plot_option(cli_args *a, const char *plot_arg)
     return -1;
 }
 
+int cli_quantity_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_quantity_parse(text, dimension, value, &e) != DRAWBAR_OK)
+        return cli_usage_error(a, "%s: %s", name, e.message);
+    return -1;
+}
+
+int cli_pull_option(cli_args *a, const char *name, const char *text, double W,
+                    double *F)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_pull_parse(text, W, F, &e) != DRAWBAR_OK)
+        return cli_usage_error(a, "%s: %s", name, e.message);
+    return -1;
+}
+
 int cli_positive_option(cli_args *a, const char *name, const char *text,
                         const char *dimension, double *value)
 {
-    char err[512];
-    if (cli_parse_quantity(text, dimension, value, err, sizeof err) != 0)
-        return cli_usage_error(a, "%s: %s", name, err);
+    int pr = cli_quantity_option(a, name, text, dimension, value);
+    if (pr >= 0)
+        return pr;
     if (!(*value > 0))
         return cli_usage_error(a, "%s: must be positive", name);
     return -1;
@@ -399,12 +412,12 @@ int cli_points_option(cli_args *a, const char *points_arg, long *npoints)
 int cli_max_pull_option(cli_args *a, const char *name, const char *max_arg,
                         double W, double *F_max)
 {
-    char err[512];
     *F_max = 0.0;
     if (!max_arg)
         return -1;
-    if (cli_parse_pull(max_arg, W, F_max, err, sizeof err) != 0)
-        return cli_usage_error(a, "%s: %s", name, err);
+    int pr = cli_pull_option(a, name, max_arg, W, F_max);
+    if (pr >= 0)
+        return pr;
     if (!(*F_max > 0))
         return cli_usage_error(a, "%s: must be positive", name);
     return -1;

@@ -24,7 +24,6 @@
 #include "output.h"
 #include "plot.h"
 #include "plot_field.h"
-#include "units.h"
 
 static const char drive_usage[] =
     "Usage: drawbar compare-drive [--tractor NAME|FILE] [--soil NAME|FILE]\n"

@@ -20,7 +20,6 @@
 #include "output.h"
 #include "plot.h"
 #include "plot_field.h"
-#include "units.h"
 
 #define PI_ 3.14159265358979323846
 #define TO_RPM (30.0 / PI_)
@@ -654,11 +653,11 @@ static int parse_job(field_run *R)
 {
     cli_args *a = &R->a;
     drawbar_field_spec *spec = &R->spec;
-    char err[512];
+    int pr;
     if (R->pull_arg) {
-        if (cli_parse_pull(R->pull_arg, R->setup.tractor.W, &spec->F_DP, err,
-                           sizeof err) != 0)
-            return cli_usage_error(a, "--pull: %s", err);
+        if ((pr = cli_pull_option(a, "--pull", R->pull_arg, R->setup.tractor.W,
+                                  &spec->F_DP)) >= 0)
+            return pr;
         if (!(spec->F_DP >= 0))
             return cli_usage_error(a, "--pull: must not be negative");
     } else {
@@ -674,9 +673,9 @@ static int parse_job(field_run *R)
         spec->width = impf.working_width;
     }
     if (R->width_arg) {
-        if (cli_parse_quantity(R->width_arg, "length", &spec->width, err,
-                               sizeof err) != 0)
-            return cli_usage_error(a, "--working-width: %s", err);
+        if ((pr = cli_quantity_option(a, "--working-width", R->width_arg,
+                                      "length", &spec->width)) >= 0)
+            return pr;
         if (!(spec->width > 0 && spec->width < 100))
             return cli_usage_error(a, "--working-width: must be above 0 and "
                                    "below 100 m");

@@ -4,6 +4,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "commands.h"
@@ -23,162 +24,187 @@ static const char show_usage[] =
     "  --help            show this help\n";
 
 /* Equal inputs, parameter by parameter (the structs have padding, so
- * memcmp would compare indeterminate bytes). */
-static int soil_same(const drawbar_soil *a, const drawbar_soil *b)
+ * memcmp would compare indeterminate bytes): get is drawbar_soil_get or
+ * drawbar_tractor_get over the primary parameters p[0..n-1]. */
+static int params_same(const void *a, const void *b, const drawbar_param *p,
+                       size_t n, int (*get)(const void *, const char *, double *))
 {
-    size_t n;
-    const drawbar_param *p = drawbar_soil_params(&n);
     for (size_t i = 0; i < n; i++) {
         double x, y;
         if (p[i].kind != DRAWBAR_PARAM_PRIMARY)
             continue;
-        if (drawbar_soil_get(a, p[i].name, &x) || drawbar_soil_get(b, p[i].name, &y)
+        if (get(a, p[i].name, &x) || get(b, p[i].name, &y)
             || !(x == y || (isnan(x) && isnan(y))))
             return 0;
     }
     return 1;
+}
+
+static int soil_get(const void *s, const char *name, double *v)
+{
+    return drawbar_soil_get(s, name, v);
+}
+
+static int tractor_get(const void *t, const char *name, double *v)
+{
+    return drawbar_tractor_get(t, name, v);
+}
+
+static int soil_same(const drawbar_soil *a, const drawbar_soil *b)
+{
+    size_t n;
+    const drawbar_param *p = drawbar_soil_params(&n);
+    return params_same(a, b, p, n, soil_get);
 }
 
 static int tractor_same(const drawbar_tractor *a, const drawbar_tractor *b)
 {
     size_t n;
     const drawbar_param *p = drawbar_tractor_params(&n);
-    if (a->drive != b->drive || a->wheel_model != b->wheel_model)
-        return 0;
-    for (size_t i = 0; i < n; i++) {
-        double x, y;
-        if (p[i].kind != DRAWBAR_PARAM_PRIMARY)
-            continue;
-        if (drawbar_tractor_get(a, p[i].name, &x) || drawbar_tractor_get(b, p[i].name, &y)
-            || !(x == y || (isnan(x) && isnan(y))))
-            return 0;
-    }
-    return 1;
+    return a->drive == b->drive && a->wheel_model == b->wheel_model
+           && params_same(a, b, p, n, tractor_get);
 }
 
-int cmd_show(int argc, char **argv)
-{
+/* What to show and how: the command line, and the inputs. */
+typedef struct {
     cli_args a;
-    const char *what = NULL, *name = NULL, *output_arg = NULL;
+    const char *pos[2]; /* "tractor|soil", NAME|FILE */
+    const char *what, *name, *output_arg;
     const char *sets[CLI_MAX_SETS];
-    int nsets = 0;
-    cli_args_init(&a, argc, argv, "drawbar show");
+    int npos, nsets, is_tractor;
+    drawbar_tractor_file tf; /* the tractor shown, or a scratch one */
+    drawbar_soil soil;       /* the soil shown, or a scratch one */
+} show_run;
 
-    while (cli_args_next(&a)) {
-        if (a.positional) {
-            if (!what)
-                what = a.arg;
-            else if (!name)
-                name = a.arg;
-            else
-                return cli_args_unknown(&a);
-        } else if (cli_args_is(&a, "--help") || cli_args_is(&a, "-h")) {
-            if (cli_args_flag(&a))
-                return CLI_EXIT_USAGE;
-            fputs(show_usage, stdout);
-            return cli_finish_stdout(CLI_EXIT_OK);
-        } else if (cli_args_is(&a, "--set")) {
-            if (nsets >= CLI_MAX_SETS)
-                return cli_usage_error(&a, "too many --set options");
-            if (!(sets[nsets++] = cli_args_value(&a)))
-                return CLI_EXIT_USAGE;
-        } else if (cli_args_is(&a, "--output")) {
-            if (!(output_arg = cli_args_value(&a)))
-                return CLI_EXIT_USAGE;
-        } else {
-            return cli_args_unknown(&a);
-        }
-    }
-    int is_tractor = what && strcmp(what, "tractor") == 0;
-    int is_soil = what && strcmp(what, "soil") == 0;
-    if (!is_tractor && !is_soil)
-        return cli_usage_error(&a, "say what to show: 'drawbar show tractor "
-                               "NAME|FILE' or 'drawbar show soil NAME|FILE'");
-    if (!name)
-        return cli_usage_error(&a, "which %s? e.g. 'drawbar show %s %s' "
-                               "(see 'drawbar presets')", what, what,
-                               is_tractor ? "standard" : "lete-sand");
+/* "tractor|soil NAME|FILE", --set, --output. */
+static int parse_show_args(show_run *R)
+{
+    const cli_opt opts[] = {
+        CLI_POSITIONAL(R->pos, &R->npos, 2),
+        CLI_LIST("--set", R->sets, &R->nsets, CLI_MAX_SETS,
+                 "too many --set options"),
+        CLI_VALUE("--output", &R->output_arg),
+        CLI_END,
+    };
+    int pr = cli_setup_parse(&R->a, NULL, show_usage, opts);
+    if (pr >= 0)
+        return pr;
+    R->what = R->pos[0];
+    R->name = R->pos[1];
+    R->is_tractor = R->what && strcmp(R->what, "tractor") == 0;
+    if (!R->is_tractor && !(R->what && strcmp(R->what, "soil") == 0))
+        return cli_usage_error(&R->a, "say what to show: 'drawbar show "
+                               "tractor NAME|FILE' or 'drawbar show soil "
+                               "NAME|FILE'");
+    if (!R->name)
+        return cli_usage_error(&R->a, "which %s? e.g. 'drawbar show %s %s' "
+                               "(see 'drawbar presets')", R->what, R->what,
+                               R->is_tractor ? "standard" : "lete-sand");
+    return -1;
+}
 
-    drawbar_tractor_file tf;
-    drawbar_soil front, rear;
+/* Load the input, the other kind from its default preset, and apply the
+ * --set overrides, refusing those that would be lost. */
+static int load_show_input(show_run *R)
+{
+    drawbar_tractor_file *tf = &R->tf;
     drawbar_error err = DRAWBAR_ERROR_INIT;
-    drawbar_tractor_file_init(&tf);
-    int rc = is_tractor ? drawbar_tractor_file_load(name, &tf, &err)
-                        : drawbar_soil_load(name, &front, &err);
+    drawbar_tractor_file_init(tf);
+    int rc = R->is_tractor ? drawbar_tractor_file_load(R->name, tf, &err)
+                           : drawbar_soil_load(R->name, &R->soil, &err);
     if (rc != DRAWBAR_OK) {
         cli_error_msg("%s", err.message);
         return CLI_EXIT_USAGE;
     }
-    drawbar_tractor t = tf.tractor;
-    if (is_tractor) {
-        (void)drawbar_soil_preset_get("lete-sand", &front);
-    } else {
-        (void)drawbar_tractor_preset_get("standard", &t);
-    }
-    drawbar_tractor t0 = t;
-    drawbar_soil s0 = front;
-    for (int i = 0; i < nsets; i++) {
-        drawbar_soil before = front;
-        rear = front;
-        if (drawbar_apply_set(sets[i], &t, &front, &rear, &err) != DRAWBAR_OK) {
+    if (R->is_tractor)
+        (void)drawbar_soil_preset_get("lete-sand", &R->soil);
+    else
+        (void)drawbar_tractor_preset_get("standard", &tf->tractor);
+    drawbar_tractor t0 = tf->tractor;
+    drawbar_soil s0 = R->soil, rear;
+    for (int i = 0; i < R->nsets; i++) {
+        drawbar_soil before = R->soil;
+        rear = R->soil;
+        if (drawbar_apply_set(R->sets[i], &tf->tractor, &R->soil, &rear, &err)
+            != DRAWBAR_OK) {
             cli_error_msg("%s", err.message);
             return CLI_EXIT_USAGE;
         }
         /* A --set of the other kind of input (or of the rear soil only)
          * would be silently lost: refuse it. */
-        int rear_only = soil_same(&before, &front) && !soil_same(&before, &rear);
-        if (is_tractor ? !soil_same(&s0, &front) || rear_only
-                       : !tractor_same(&t0, &t) || rear_only)
-            return cli_usage_error(&a, "--set %s: not a %s parameter", sets[i],
-                                   what);
+        int rear_only = soil_same(&before, &R->soil) && !soil_same(&before, &rear);
+        if (R->is_tractor ? !soil_same(&s0, &R->soil) || rear_only
+                          : !tractor_same(&t0, &tf->tractor) || rear_only)
+            return cli_usage_error(&R->a, "--set %s: not a %s parameter",
+                                   R->sets[i], R->what);
     }
-    drawbar_error cerr_;
-    if (is_tractor ? drawbar_tractor_check(&t, &cerr_)
-                   : drawbar_soil_check(&front, &cerr_)) {
-        cli_error_msg("%s %s: %s", what, name, cerr_.message);
+    if (R->is_tractor ? drawbar_tractor_check(&tf->tractor, &err)
+                      : drawbar_soil_check(&R->soil, &err)) {
+        cli_error_msg("%s %s: %s", R->what, R->name, err.message);
         return CLI_EXIT_USAGE;
     }
+    return -1;
+}
 
-    cli_outfile o;
-    char werr[512];
-    FILE *f = stdout;
-    if (output_arg) {
-        if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, werr,
-                             sizeof werr) != 0) {
-            cli_error_msg("%s", werr);
-            return CLI_EXIT_WRITE;
-        }
-        f = o.f;
-    }
-    if (nsets > 0) {
-        fprintf(f, "; %s %s with", what, name);
-        for (int i = 0; i < nsets; i++)
-            fprintf(f, " --set %s", sets[i]);
+/* The input as an INI file into f; returns 0 or the writer's status. */
+static int write_show(const show_run *R, FILE *f)
+{
+    if (R->nsets > 0) {
+        fprintf(f, "; %s %s with", R->what, R->name);
+        for (int i = 0; i < R->nsets; i++)
+            fprintf(f, " --set %s", R->sets[i]);
         fputc('\n', f);
     }
     /* The preset's notes on derived values hold only without overrides. */
-    tf.tractor = t;
-    if (is_tractor)
-        rc = drawbar_tractor_file_write(f, &tf, nsets ? NULL
-                                        : cli_find_tractor_preset(name), NULL);
-    else
-        rc = drawbar_soil_write(f, &front, nsets ? NULL
-                                : cli_find_soil_preset(name), NULL);
-    if (output_arg) {
-        if (rc != 0) {
-            cli_outfile_abort(&o);
-            cli_error_msg("cannot write '%s'", output_arg);
+    if (R->is_tractor)
+        return drawbar_tractor_file_write(f, &R->tf, R->nsets ? NULL
+                                          : cli_find_tractor_preset(R->name),
+                                          NULL);
+    return drawbar_soil_write(f, &R->soil, R->nsets ? NULL
+                              : cli_find_soil_preset(R->name), NULL);
+}
+
+/* Write to --output (atomically) or to standard output. */
+static int output_show(const show_run *R)
+{
+    const char *output_arg = R->output_arg;
+    cli_outfile o;
+    char werr[512];
+    if (!output_arg) {
+        if (write_show(R, stdout) != 0) {
+            cli_error_msg("cannot write to standard output");
             return CLI_EXIT_WRITE;
         }
-        if (cli_outfile_commit(&o, werr, sizeof werr) != 0) {
-            cli_error_msg("%s", werr);
-            return CLI_EXIT_WRITE;
-        }
-        return CLI_EXIT_OK;
+        return cli_finish_stdout(CLI_EXIT_OK);
     }
-    if (rc != 0) {
-        cli_error_msg("cannot write to standard output");
+    if (cli_outfile_open(&o, output_arg, CLI_OUTFILE_STREAM, werr,
+                         sizeof werr) != 0) {
+        cli_error_msg("%s", werr);
         return CLI_EXIT_WRITE;
     }
-    return cli_finish_stdout(CLI_EXIT_OK);
+    if (write_show(R, o.f) != 0) {
+        cli_outfile_abort(&o);
+        cli_error_msg("cannot write '%s'", output_arg);
+        return CLI_EXIT_WRITE;
+    }
+    if (cli_outfile_commit(&o, werr, sizeof werr) != 0) {
+        cli_error_msg("%s", werr);
+        return CLI_EXIT_WRITE;
+    }
+    return CLI_EXIT_OK;
+}
+
+int cmd_show(int argc, char **argv)
+{
+    show_run *R = cli_alloc_run(sizeof *R);
+    if (!R)
+        return CLI_EXIT_INTERNAL;
+    cli_args_init(&R->a, argc, argv, "drawbar show");
+    int status = parse_show_args(R);
+    if (status < 0)
+        status = load_show_input(R);
+    if (status < 0)
+        status = output_show(R);
+    free(R);
+    return status;
 }

@@ -8,7 +8,6 @@
 
 #include "commands.h"
 #include "output.h"
-#include "units.h"
 
 static const char solve_usage[] =
     "Usage: drawbar solve [--tractor NAME|FILE] [--soil NAME|FILE]\n"
@@ -70,14 +69,12 @@ static int parse_solve_args(solve_run *R)
 static int parse_job(solve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
-    char err[256];
     R->sweet = strcmp(R->pull_arg, "sweet") == 0;
-    if (!R->sweet && cli_parse_pull(R->pull_arg, t->W, &R->F, err, sizeof err) != 0)
-        return cli_usage_error(&R->a, "--pull: %s", err);
+    int pr = R->sweet ? -1 : cli_pull_option(&R->a, "--pull", R->pull_arg,
+                                             t->W, &R->F);
     R->omega_e = -1.0;
     R->v = -1.0;
-    int pr = -1;
-    if (R->engine_arg)
+    if (pr < 0 && R->engine_arg)
         pr = cli_positive_option(&R->a, "--engine-speed", R->engine_arg,
                                  "angular_speed", &R->omega_e);
     if (pr < 0 && R->speed_arg)

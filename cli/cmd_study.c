@@ -35,7 +35,6 @@
 #include "output.h"
 #include "plot.h"
 #include "plot_study.h"
-#include "units.h"
 
 static const char study_usage[] =
     "Usage: drawbar study [--tractor NAME|FILE] [--soil NAME|FILE] [options]\n"
@@ -125,16 +124,14 @@ static int parse_range(char *range, const char *value, const char *buf,
                  value);
         return -1;
     }
-    char qerr[256];
-    if (cli_parse_quantity(parts[0], dim, &sp->min, qerr, sizeof qerr)
-        != 0) {
-        snprintf(err, errlen, "%s: minimum: %s", buf, qerr);
-        return -1;
-    }
-    if (cli_parse_quantity(parts[1], dim, &sp->max, qerr, sizeof qerr)
-        != 0) {
-        snprintf(err, errlen, "%s: maximum: %s", buf, qerr);
-        return -1;
+    drawbar_error qe = DRAWBAR_ERROR_INIT;
+    for (int k = 0; k < 2; k++) {
+        if (drawbar_quantity_parse(parts[k], dim, k ? &sp->max : &sp->min, &qe)
+            != DRAWBAR_OK) {
+            snprintf(err, errlen, "%s: %s: %.255s", buf, k ? "maximum" : "minimum",
+                     qe.message);
+            return -1;
+        }
     }
     if (np == 3) {
         char *end;
@@ -626,7 +623,6 @@ static int find_regressors(study *S)
 /* Load the tractor and soils, --pull, and check the spec. */
 static int load_inputs(study *S)
 {
-    char err[1024];
     int status = cli_setup_load(&S->setup);
     if (status != CLI_EXIT_OK)
         return status;
@@ -638,9 +634,9 @@ static int load_inputs(study *S)
     if (pull && strcmp(pull, "sweet") == 0) {
         spec->pull_sweet = 1;
     } else if (pull) {
-        if (cli_parse_pull(pull, spec->tractor.W, &spec->F_DP, err,
-                           sizeof err) != 0)
-            return cli_usage_error(&S->a, "--pull: %s", err);
+        if ((status = cli_pull_option(&S->a, "--pull", pull, spec->tractor.W,
+                                      &spec->F_DP)) >= 0)
+            return status;
         if (!(spec->F_DP > 0.0))
             return cli_usage_error(&S->a, "--pull: must be positive (eta_S is "
                                    "undefined at zero pull)");

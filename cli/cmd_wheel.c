@@ -10,7 +10,6 @@
 
 #include "commands.h"
 #include "output.h"
-#include "units.h"
 
 static const char wheel_usage[] =
     "Usage: drawbar wheel --radius R --width B --load V --slip S\n"
@@ -54,14 +53,11 @@ static int is_soil_key(const char *assignment)
 static int parse_slips(cli_args *a, const char *text, double **slips,
                        size_t *count)
 {
-    char err[256];
     const char *c1 = strchr(text, ':');
     if (!c1) {
         double s;
-        if (cli_parse_quantity(text, "ratio", &s, err, sizeof err) != 0) {
-            cli_usage_error(a, "--slip: %s", err);
+        if (cli_quantity_option(a, "--slip", text, "ratio", &s) >= 0)
             return -1;
-        }
         *slips = malloc(sizeof **slips);
         if (!*slips) {
             cli_error_msg("out of memory");
@@ -88,11 +84,9 @@ static int parse_slips(cli_args *a, const char *text, double **slips,
     memcpy(part[1], c1 + 1, l1);
     part[1][l1] = '\0';
     double lo, hi;
-    if (cli_parse_quantity(part[0], "ratio", &lo, err, sizeof err) != 0
-        || cli_parse_quantity(part[1], "ratio", &hi, err, sizeof err) != 0) {
-        cli_usage_error(a, "--slip: %s", err);
+    if (cli_quantity_option(a, "--slip", part[0], "ratio", &lo) >= 0
+        || cli_quantity_option(a, "--slip", part[1], "ratio", &hi) >= 0)
         return -1;
-    }
     long n;
     strcpy(a->name, "--slip COUNT");
     if (cli_args_int(a, c2 + 1, 1, 100000, &n) != 0)
@@ -153,13 +147,11 @@ static int parse_wheel_args(wheel_run *R)
 static int parse_rig(wheel_run *R)
 {
     cli_args *a = &R->a;
-    char err[256];
-    if (cli_parse_quantity(R->radius_arg, "length", &R->r, err, sizeof err) != 0)
-        return cli_usage_error(a, "--radius: %s", err);
-    if (cli_parse_quantity(R->width_arg, "length", &R->b, err, sizeof err) != 0)
-        return cli_usage_error(a, "--width: %s", err);
-    if (cli_parse_quantity(R->load_arg, "force", &R->V, err, sizeof err) != 0)
-        return cli_usage_error(a, "--load: %s", err);
+    int pr;
+    if ((pr = cli_quantity_option(a, "--radius", R->radius_arg, "length", &R->r)) >= 0
+        || (pr = cli_quantity_option(a, "--width", R->width_arg, "length", &R->b)) >= 0
+        || (pr = cli_quantity_option(a, "--load", R->load_arg, "force", &R->V)) >= 0)
+        return pr;
     if (!(R->r > 0))
         return cli_usage_error(a, "--radius: must be positive");
     if (!(R->b > 0))

@@ -97,7 +97,8 @@ extern const char cli_setup_help[];
 /* One option of a subcommand, e.g. "--pull", and where it goes: a value
  * option sets *value; a flag (value NULL) sets *flag = 1; a repeatable
  * option (count not NULL) sets value[(*count)++], at most max times (then
- * "CMD: " full, a printf format with one %d for max, is the message).
+ * "CMD: " full, a printf format with one %d for max, is the message); the
+ * entry named "" takes the positional arguments.
  * Write them with the CLI_* macros below. */
 typedef struct {
     const char *name;
@@ -113,6 +114,9 @@ typedef struct {
 #define CLI_LIST(name, array, count, max, full)                                \
     {(name), (array), NULL, (count), (max), (full)}
 #define CLI_END {NULL, NULL, NULL, NULL, 0, NULL}
+/* The positional arguments (at most max; one more is an "unexpected
+ * argument"), named "". */
+#define CLI_POSITIONAL(array, count, max) {"", (array), NULL, (count), (max), NULL}
 
 /*
  * Parse a subcommand's arguments: the setup options above (none when s is
@@ -135,12 +139,6 @@ int cli_status_exit(int status, const char *what);
 /* The same, printing "drawbar: WHAT: MESSAGE" with the message of the
  * library's report e when it has one for this status (e may be NULL). */
 int cli_status_exit_e(int status, const char *what, const drawbar_error *e);
-
-/* Parse a pull: a force with a unit ("27.5kN", "27500") or a fraction of
- * the tractor's weight ("0.3W", "0.3 W").  Returns 0, or -1 with a message
- * in err. */
-int cli_parse_pull(const char *text, double W, double *F, char *err,
-                   size_t errlen);
 
 /* A figure title naming the tractor and soil(s) of s: "PREFIXtractor T on
  * S", or "... on F (front), R (rear)" when the axles have different soils;
@@ -168,10 +166,20 @@ int cli_format_option(cli_args *a, const char *text, unsigned allowed,
  * Returns -1 to go on, else the exit status (a usage message printed). */
 int cli_plot_option(cli_args *a, const char *plot_arg);
 
-/* A positive quantity option `name` (e.g. "--speed") of the given
- * dimension (cli_parse_quantity) into *value.  Returns -1 to go on, else
- * the exit status (a usage message printed: "NAME: why" or "NAME: must
- * be positive"). */
+/* A quantity option `name` (e.g. "--radius") of the given dimension
+ * (drawbar_quantity_parse, e.g. "length") into *value.  Returns -1 to go
+ * on, else the exit status (a usage message "NAME: why" printed). */
+int cli_quantity_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value);
+
+/* A pull option `name` (e.g. "--pull"): a force with a unit ("27.5kN") or
+ * a fraction of the weight W ("0.3W"), drawbar_pull_parse, into *F.
+ * Returns -1 to go on, else the exit status (a usage message printed). */
+int cli_pull_option(cli_args *a, const char *name, const char *text, double W,
+                    double *F);
+
+/* cli_quantity_option, and the value must be positive (else the usage
+ * message "NAME: must be positive"). */
 int cli_positive_option(cli_args *a, const char *name, const char *text,
                         const char *dimension, double *value);
 
@@ -181,7 +189,7 @@ int cli_positive_option(cli_args *a, const char *name, const char *text,
 int cli_points_option(cli_args *a, const char *points_arg, long *npoints);
 
 /* The largest pull of a curve, option `name` (e.g. "--max-pull"), parsed by
- * cli_parse_pull; *F_max = 0 (to the traction limit) when max_arg is NULL.
+ * cli_pull_option; *F_max = 0 (to the traction limit) when max_arg is NULL.
  * Returns -1 to go on, else the exit status (a usage message printed). */
 int cli_max_pull_option(cli_args *a, const char *name, const char *max_arg,
                         double W, double *F_max);

@@ -17,7 +17,6 @@
 
 #include "args.h"
 #include "commands.h"
-#include "units.h"
 
 #define FUZZ_MAX_ARGS 64
 
@@ -79,10 +78,10 @@ static int parse(int argc, char **argv, cli_setup *setup)
         for (size_t k = 0; k < N_OF(quantity_opts) && !done; k++)
             if (cli_args_is(&a, quantity_opts[k].name)) {
                 const char *v = cli_args_value(&a);
-                char err[256];
                 double x;
-                if (!v || cli_parse_quantity(v, quantity_opts[k].dimension,
-                                             &x, err, sizeof err))
+                if (!v || cli_quantity_option(&a, quantity_opts[k].name, v,
+                                              quantity_opts[k].dimension, &x)
+                              >= 0)
                     return CLI_EXIT_USAGE;
                 FUZZ_ASSERT(isfinite(x));
                 done = 1;
@@ -95,9 +94,8 @@ static int parse(int argc, char **argv, cli_setup *setup)
             }
         if (!done && cli_args_is(&a, "--pull")) {
             const char *v = cli_args_value(&a);
-            char err[256];
             double F;
-            if (!v || cli_parse_pull(v, 87.2e3, &F, err, sizeof err))
+            if (!v || cli_pull_option(&a, "--pull", v, 87.2e3, &F) >= 0)
                 return CLI_EXIT_USAGE;
             FUZZ_ASSERT(isfinite(F));
             done = 1;

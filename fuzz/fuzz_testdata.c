@@ -6,7 +6,7 @@
  * tests), the rest is the file.
  *
  * Properties: a rejected file has a message; an accepted one has rows whose
- * values are NaN (absent) or finite and inside the ranges testdata.h
+ * values are NaN (absent) or finite and inside the ranges drawbar_io.h
  * documents, NUL-terminated test ids that drawbar_testdata_test_index finds,
  * and it is freed without leaks (LeakSanitizer).
  */

@@ -1,6 +1,6 @@
 /*
- * fuzz_units.c -- quantities with units (cli_parse_quantity) and pulls
- * (cli_parse_pull: a force or a fraction of the weight such as "0.3W") on
+ * fuzz_units.c -- quantities with units (drawbar_quantity_parse) and pulls
+ * (drawbar_pull_parse: a force or a fraction of the weight such as "0.3W") on
  * arbitrary text.
  *
  * Input layout: byte 0 picks the dimension (one of the twelve, or an

@@ -25,7 +25,7 @@
 
 #include "drawbar.h"
 #include "plot.h"
-#include "testdata.h"
+#include "drawbar_io.h"
 #include "test_errmsg.h"
 
 /* cli/plot_calibration.c (not in its header: only for this test). */
@@ -452,12 +452,13 @@ static void test_published_wheel_fit(void **state)
         skip();
         return;
     }
-    char path[1200], err[512];
+    char path[1200];
+    drawbar_error e = DRAWBAR_ERROR_INIT;
     snprintf(path, sizeof path, "%s/examples/published_ding2011_smooth.csv", src);
-    cli_testdata d;
+    drawbar_testdata d;
     memset(&d, 0, sizeof d);
-    if (cli_testdata_read(path, CLI_DATA_WHEEL, &d, err, sizeof err) != 0)
-        fail_msg("%s", err);
+    if (drawbar_testdata_read_path(path, DRAWBAR_DATA_WHEEL, &d, &e) != DRAWBAR_OK)
+        fail_msg("%s", e.message);
     assert_int_equal(d.n, 6);
     drawbar_calib_obs obs[16];
     assert_true(d.n <= 16);
@@ -466,11 +467,11 @@ static void test_published_wheel_fit(void **state)
         for (int c = 0; c < DRAWBAR_NCHANNELS; c++)
             obs[i].y[c] = NAN;
         obs[i].test = 0;
-        obs[i].V = d.rows[i].v[CLI_COL_W];
-        obs[i].s = d.rows[i].v[CLI_COL_S];
-        obs[i].y[DRAWBAR_CH_H] = d.rows[i].v[CLI_COL_H];
-        obs[i].y[DRAWBAR_CH_M] = d.rows[i].v[CLI_COL_M];
-        obs[i].y[DRAWBAR_CH_Z] = d.rows[i].v[CLI_COL_Z];
+        obs[i].V = d.rows[i].v[DRAWBAR_COL_W];
+        obs[i].s = d.rows[i].v[DRAWBAR_COL_S];
+        obs[i].y[DRAWBAR_CH_H] = d.rows[i].v[DRAWBAR_COL_H];
+        obs[i].y[DRAWBAR_CH_M] = d.rows[i].v[DRAWBAR_COL_M];
+        obs[i].y[DRAWBAR_CH_Z] = d.rows[i].v[DRAWBAR_COL_Z];
     }
     drawbar_calib_spec sp;
     drawbar_calib_default(&sp);
@@ -489,7 +490,7 @@ static void test_published_wheel_fit(void **state)
     memset(&r, 0, sizeof r);
     char msg[256];
     assert_int_equal(test_msg(drawbar_calib_fit(&sp, &r, TEST_ERR), msg, sizeof msg), DRAWBAR_OK);
-    cli_testdata_free(&d);
+    drawbar_testdata_free(&d);
     assert_true(r.lm_info >= 1 && r.lm_info <= 4);
     assert_int_equal(r.count[DRAWBAR_CH_M], 5); /* M empty at s = 0 */
     assert_true(r.R2[DRAWBAR_CH_H] >= 0.92);

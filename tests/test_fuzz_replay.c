@@ -35,14 +35,9 @@
 #define LLVMFuzzerTestOneInput fuzz_args_one
 #include "../fuzz/fuzz_args.c"
 #undef LLVMFuzzerTestOneInput
-#if defined(__has_include)
-#if __has_include("testdata.h")
-#define HAVE_TESTDATA 1
 #define LLVMFuzzerTestOneInput fuzz_testdata_one
 #include "../fuzz/fuzz_testdata.c"
 #undef LLVMFuzzerTestOneInput
-#endif
-#endif
 
 typedef int (*fuzz_fn)(const uint8_t *, size_t);
 
@@ -157,13 +152,11 @@ static void test_args(void **state)
     replay("fuzz_args", fuzz_args_one);
 }
 
-#ifdef HAVE_TESTDATA
 static void test_testdata(void **state)
 {
     (void)state;
     replay("fuzz_testdata", fuzz_testdata_one);
 }
-#endif
 
 int main(void)
 {
@@ -172,9 +165,7 @@ int main(void)
         cmocka_unit_test(test_ini_soil),
         cmocka_unit_test(test_units),
         cmocka_unit_test(test_args),
-#ifdef HAVE_TESTDATA
         cmocka_unit_test(test_testdata),
-#endif
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
