@@ -593,35 +593,40 @@ static void base_spec(run *R)
     sp->fit = o->validate ? 0u : drawbar_calib_default_fit(R->kind);
 }
 
+/* A list option (--fit PARAMS, --channels CHANNELS) into *mask, when
+ * given: f checks and adds one name; what names the items. */
+static int list_option(list_ctx *lc, const char *opt, const char *list,
+                       name_fn f, const char *what, unsigned *mask)
+{
+    if (!list)
+        return -1;
+    lc->mask = 0u;
+    int n = split_list(list, f, lc);
+    if (n < 0)
+        return CLI_EXIT_USAGE;
+    if (n == 0)
+        return cli_usage_error(lc->a, "%s: no %s given", opt, what);
+    *mask = lc->mask;
+    return -1;
+}
+
 /* --fit and --channels (default: every wheel channel in the data). */
 static int parse_fit_channels(run *R, cli_args *a)
 {
     const options *o = &R->o;
     drawbar_calib_spec *sp = &R->spec;
     list_ctx lc = {a, 0u, R->kind, &R->d};
-    if (o->fit) {
-        int n = split_list(o->fit, fit_name, &lc);
-        if (n < 0)
-            return CLI_EXIT_USAGE;
-        if (n == 0)
-            return cli_usage_error(a, "--fit: no parameter given");
-        sp->fit = lc.mask;
-    }
-    lc.mask = 0u;
-    if (o->channels) {
-        int n = split_list(o->channels, channel_name, &lc);
-        if (n < 0)
-            return CLI_EXIT_USAGE;
-        if (n == 0)
-            return cli_usage_error(a, "--channels: no channel given");
-        sp->channels = lc.mask;
-    } else if (R->kind == DRAWBAR_CALIB_WHEEL) {
+    int pr = list_option(&lc, "--fit", o->fit, fit_name, "parameter", &sp->fit);
+    if (pr < 0)
+        pr = list_option(&lc, "--channels", o->channels, channel_name,
+                         "channel", &sp->channels);
+    if (pr < 0 && !o->channels && R->kind == DRAWBAR_CALIB_WHEEL) {
         sp->channels = 0u;
         for (int ch = DRAWBAR_CH_H; ch <= DRAWBAR_CH_Z; ch++)
             if (channel_in_data(&R->d, ch))
                 sp->channels |= 1u << ch;
     }
-    return -1;
+    return pr;
 }
 
 /* NAME of "NAME=VALUE" into name (size 32): 0, or -1 without '='. */

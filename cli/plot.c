@@ -116,13 +116,14 @@ static void shade_band(double x0, double x1, double y0, double y1)
     plfill(4, xs, ys);
 }
 
-static void grid_and_box(const char *xopt, const char *yopt)
+void cli_plot_frame(int grid, int fg, double width, const char *xopt,
+                    const char *yopt)
 {
-    plcol0(C_GRID);
+    plcol0(grid);
     plwidth(1.0);
     plbox("g", 0.0, 0, "g", 0.0, 0);
-    plcol0(C_FG);
-    plwidth(1.5);
+    plcol0(fg);
+    plwidth(width);
     plbox(xopt, 0.0, 0, yopt, 0.0, 0);
 }
 
@@ -156,8 +157,7 @@ void cli_plot_line(const double *x, const double *y, int n, int colour,
     pllsty(1);
 }
 
-/* A "nice" upper bound for an axis: 1, 2, 2.5 or 5 times a power of ten. */
-static double nice_ceil(double x)
+double cli_plot_nice_ceil(double x)
 {
     if (!(x > 0))
         return 1.0;
@@ -403,7 +403,7 @@ static void top_panel(const drawbar_point *pts, size_t n,
     plwind(fr->xlo, fr->xhi, 0.0, 100.0);
     if (fr->band)
         shade_band(fr->b0, fr->b1, 0.0, 100.0);
-    grid_and_box("bcnst", "bcnstv");
+    cli_plot_frame(C_GRID, C_FG, 1.5, "bcnst", "bcnstv");
     top_titles(info, fr, title);
     int m = point_series(pts, n, FIELD(eta_T), 100.0, 0, x, y);
     cli_plot_line(x, y, m, C_T, 3.0, 1);
@@ -438,11 +438,11 @@ static void bottom_ranges(const drawbar_point *pts, size_t n, double *smin,
             *kmax = fmax(*kmax, pts[i].K_T);
         }
     }
-    *smax = *smax <= 100.0 ? fmin(nice_ceil(*smax * 1.05), 100.0)
-                           : nice_ceil(*smax * 1.05);
-    *smin = *smin < 0 ? -nice_ceil(-*smin * 1.05) : 0.0;
-    *kmax = *kmax <= 1.0 ? 1.0 : nice_ceil(*kmax * 1.05);
-    *kmin = *kmin < 0 ? -nice_ceil(-*kmin * 1.05) : 0.0;
+    *smax = *smax <= 100.0 ? fmin(cli_plot_nice_ceil(*smax * 1.05), 100.0)
+                           : cli_plot_nice_ceil(*smax * 1.05);
+    *smin = *smin < 0 ? -cli_plot_nice_ceil(-*smin * 1.05) : 0.0;
+    *kmax = *kmax <= 1.0 ? 1.0 : cli_plot_nice_ceil(*kmax * 1.05);
+    *kmin = *kmin < 0 ? -cli_plot_nice_ceil(-*kmin * 1.05) : 0.0;
 }
 
 /* The bottom panel: slips (left axis) and K_T (right axis). */
@@ -455,7 +455,7 @@ static void bottom_panel(const drawbar_point *pts, size_t n,
     plwind(xlo, xhi, smin, smax);
     if (fr->band)
         shade_band(fr->b0, fr->b1, smin, smax);
-    grid_and_box("bcnst", "bnstv");
+    cli_plot_frame(C_GRID, C_FG, 1.5, "bcnst", "bnstv");
     plcol0(C_FG);
     plmtex("b", 2.6, 0.5, 0.5, "pull over weight  F#dDP#u/W  [-]");
     plmtex("l", 3.6, 0.5, 0.5, "slip  [%]");

@@ -45,6 +45,16 @@ void cli_plot_escape(char *dst, size_t n, const char *src);
 void cli_plot_line(const double *x, const double *y, int n, int colour,
                    double width, int style);
 
+/* The grid of the current window in colour map-0 entry grid (width 1),
+ * then its frame and axes, PLplot box options xopt and yopt (e.g. "bcnst",
+ * "bcnstv"), in colour fg and line width. */
+void cli_plot_frame(int grid, int fg, double width, const char *xopt,
+                    const char *yopt);
+
+/* A "nice" upper bound for an axis: the smallest of 1, 1.2, 1.5, 2, 2.5,
+ * 3, 4, 5, 6, 8 times a power of ten that is >= x (1 for x <= 0). */
+double cli_plot_nice_ceil(double x);
+
 /*
  * Draw the curve pts[0..n-1] (pulls from 0 upward, as drawbar_curve
  * returns them) with the summary info into path.  W is the tractor weight

@@ -17,6 +17,7 @@
 #include <plplot.h>
 
 #include "args.h"
+#include "plot.h"
 
 enum { C_BG = 0, C_FG = 1, C_PT = 2, C_LINE = 3, C_GRID = 4, C_REF = 5, C_N = 6 };
 
@@ -65,12 +66,7 @@ static void pad(double *lo, double *hi)
 
 static void box(const char *xl, const char *yl, const char *title)
 {
-    plcol0(C_GRID);
-    plwidth(1.0);
-    plbox("g", 0.0, 0, "g", 0.0, 0);
-    plcol0(C_FG);
-    plwidth(1.5);
-    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    cli_plot_frame(C_GRID, C_FG, 1.5, "bcnst", "bcnstv");
     plschr(0.0, 0.9);
     plmtex("b", 2.8, 0.5, 0.5, xl);
     plmtex("l", 4.0, 0.5, 0.5, yl);

@@ -86,12 +86,7 @@ static void draw(const cli_compare_series *s, size_t ns, const char *title,
     plschr(0.0, 1.05);
     plvpor(0.10, 0.95, 0.10, 0.76);
     plwind(0.0, xhi, 0.0, 100.0);
-    plcol0(C_GRID);
-    plwidth(1.0);
-    plbox("g", 0.0, 0, "g", 0.0, 0);
-    plcol0(C_FG);
-    plwidth(1.5);
-    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    cli_plot_frame(C_GRID, C_FG, 1.5, "bcnst", "bcnstv");
     plmtex("l", 3.6, 0.5, 0.5, "efficiency  [%]");
     plmtex("b", 2.8, 0.5, 0.5, "pull over weight  F#dDP#u/W  [-]");
     plschr(0.0, 1.25);

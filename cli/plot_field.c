@@ -40,28 +40,6 @@ static void colours(void)
         plscol0(C_G0 + i, gear[i][0], gear[i][1], gear[i][2]);
 }
 
-static double nice(double x)
-{
-    if (!(x > 0))
-        return 1.0;
-    double p = pow(10.0, floor(log10(x)));
-    const double st[] = {1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10};
-    for (size_t i = 0; i < sizeof st / sizeof st[0]; i++)
-        if (st[i] * p >= x * (1 - 1e-12))
-            return st[i] * p;
-    return 10 * p;
-}
-
-static void frame(void)
-{
-    plcol0(C_GRID);
-    plwidth(1.0);
-    plbox("g", 0.0, 0, "g", 0.0, 0);
-    plcol0(C_FG);
-    plwidth(1.5);
-    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-}
-
 
 /* Open the device and the atomic outfile; 0 or -1. */
 static int begin(const char *path, cli_outfile *o, char *err, size_t errlen)
@@ -83,7 +61,7 @@ static int finish(cli_outfile *o, char *err, size_t errlen)
 static void axis_titles(const char *xlabel, const char *ylabel,
                         const char *title, double ty)
 {
-    frame();
+    cli_plot_frame(C_GRID, C_FG, 1.5, "bcnst", "bcnstv");
     plcol0(C_FG);
     plmtex("b", 3.0, 0.5, 0.5, xlabel);
     plmtex("l", 3.2, 0.5, 0.5, ylabel);
@@ -199,7 +177,7 @@ int cli_plot_pull_speed(const char *path, const cli_gear_curve *gears,
     cli_outfile o;
     if (begin_xy(path, &o, nmax + 201, &x, &y, err, errlen) != 0)
         return -1;
-    double xhi = nice(vmax * 1.02), yhi = nice(limit_F * 1e-3 * 1.12);
+    double xhi = cli_plot_nice_ceil(vmax * 1.02), yhi = cli_plot_nice_ceil(limit_F * 1e-3 * 1.12);
     plvpor(0.09, 0.95, 0.10, 0.87);
     plwind(0.0, xhi, 0.0, yhi);
     axis_titles("travel speed  v  [km/h]", "drawbar pull  F#dDP#u  [kN]",

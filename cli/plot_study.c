@@ -66,12 +66,7 @@ static void label(char *out, size_t len, const char *name)
 
 static void frame(const char *xopt, const char *yopt)
 {
-    plcol0(C_GRID);
-    plwidth(1.0);
-    plbox("g", 0.0, 0, "g", 0.0, 0);
-    plcol0(C_FG);
-    plwidth(1.2);
-    plbox(xopt, 0.0, 0, yopt, 0.0, 0);
+    cli_plot_frame(C_GRID, C_FG, 1.2, xopt, yopt);
 }
 
 /* ---- direction cosines -------------------------------------------------- */
