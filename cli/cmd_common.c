@@ -45,6 +45,27 @@ void cli_setup_init(cli_setup *s)
     s->tractor_arg = "standard";
 }
 
+/* --drive MODE, kept as a --set "drive=MODE": 1 taken or -1 (printed). */
+static int drive_option(cli_setup *s, cli_args *a)
+{
+    const char *v = cli_args_value(a);
+    if (!v)
+        return -1;
+    int d = drawbar_drive_index(v);
+    if (d < 0) {
+        cli_usage_error(a, "--drive: '%s' is not a drive mode: allowed "
+                        "mfwd, 2wd", v);
+        return -1;
+    }
+    if (s->nsets >= CLI_MAX_SETS) {
+        cli_usage_error(a, "too many --set and --drive options (at most "
+                        "%d)", CLI_MAX_SETS);
+        return -1;
+    }
+    s->sets[s->nsets++] = d == DRAWBAR_DRIVE_2WD ? drive_2wd : drive_mfwd;
+    return 1;
+}
+
 int cli_setup_option(cli_setup *s, cli_args *a)
 {
     const char **slot = NULL;
@@ -58,38 +79,17 @@ int cli_setup_option(cli_setup *s, cli_args *a)
         slot = &s->soil_rear_arg;
     else if (cli_args_is(a, "--wheel-model"))
         slot = &s->wheel_model_arg;
-    else if (cli_args_is(a, "--set")) {
-        if (s->nsets >= CLI_MAX_SETS) {
-            cli_usage_error(a, "too many --set options (at most %d)",
-                            CLI_MAX_SETS);
-            return -1;
-        }
-        slot = &s->sets[s->nsets++];
-    } else if (cli_args_is(a, "--drive")) {
-        const char *v = cli_args_value(a);
-        if (!v)
-            return -1;
-        int d = drawbar_drive_index(v);
-        if (d < 0) {
-            cli_usage_error(a, "--drive: '%s' is not a drive mode: allowed "
-                            "mfwd, 2wd", v);
-            return -1;
-        }
-        if (s->nsets >= CLI_MAX_SETS) {
-            cli_usage_error(a, "too many --set and --drive options (at most "
-                            "%d)", CLI_MAX_SETS);
-            return -1;
-        }
-        s->sets[s->nsets++] = d == DRAWBAR_DRIVE_2WD ? drive_2wd : drive_mfwd;
-        return 1;
-    } else {
+    else if (cli_args_is(a, "--drive"))
+        return drive_option(s, a);
+    else if (!cli_args_is(a, "--set"))
         return 0;
-    }
-    const char *v = cli_args_value(a);
-    if (!v)
+    else if (s->nsets < CLI_MAX_SETS)
+        slot = &s->sets[s->nsets++];
+    else {
+        cli_usage_error(a, "too many --set options (at most %d)", CLI_MAX_SETS);
         return -1;
-    *slot = v;
-    return 1;
+    }
+    return (*slot = cli_args_value(a)) ? 1 : -1;
 }
 
 const drawbar_tractor_preset *cli_find_tractor_preset(const char *name)

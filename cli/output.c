@@ -419,6 +419,15 @@ void cli_curve_text_table(FILE *f, const drawbar_point *pts, size_t n)
     fputs("(undef: K_P and eta_S are undefined at zero pull)\n", f);
 }
 
+/* A summary line's start: "  LABEL   F kN  (F_DP/W = x.xxxx". */
+static void pull_label(FILE *f, const char *label, double F, double F_over_W)
+{
+    fprintf(f, "  %-16s", label);
+    num(f, "%.2f kN", F, 1e-3);
+    fputs("  (F_DP/W = ", f);
+    num(f, "%.4f", F_over_W, 1.0);
+}
+
 void cli_curve_summary(FILE *f, const drawbar_curve_info *info, size_t npoints,
                        double F_max, const cli_point_context *ctx)
 {
@@ -438,10 +447,7 @@ void cli_curve_summary(FILE *f, const drawbar_curve_info *info, size_t npoints,
     num(f, "%.2f kN\n", F_max, 1e-3);
 
     const drawbar_point *L = &info->limit;
-    fprintf(f, "  %-16s", "traction limit");
-    num(f, "%.2f kN", info->traction_limit, 1e-3);
-    fputs("  (F_DP/W = ", f);
-    num(f, "%.4f", L->F_DP_over_W, 1.0);
+    pull_label(f, "traction limit", info->traction_limit, L->F_DP_over_W);
     fputs(", s_f = ", f);
     num(f, "%.1f %%", L->s_f, 100.0);
     fputs(", s_r = ", f);
@@ -451,10 +457,7 @@ void cli_curve_summary(FILE *f, const drawbar_curve_info *info, size_t npoints,
     fputc('\n', f);
 
     const drawbar_point *S = &info->sweet;
-    fprintf(f, "  %-16s", "sweet spot");
-    num(f, "%.2f kN", S->F_DP, 1e-3);
-    fputs("  (F_DP/W = ", f);
-    num(f, "%.4f", S->F_DP_over_W, 1.0);
+    pull_label(f, "sweet spot", S->F_DP, S->F_DP_over_W);
     fputs("): s_f = ", f);
     num(f, "%.2f %%", S->s_f, 100.0);
     fputs(", s_r = ", f);
