@@ -458,10 +458,8 @@ int cmd_ballast(int argc, char **argv)
     if (status < 0)
         status = load_ballast_inputs(R);
     drawbar_solver *ws = NULL;
-    if (status < 0 && !(ws = drawbar_solver_alloc(NULL))) {
-        cli_error_msg("out of memory");
+    if (status < 0 && !(ws = cli_solver_new(1)))
         status = CLI_EXIT_INTERNAL;
-    }
     if (status < 0)
         status = advise_all(R, ws);
     drawbar_solver_free(ws);

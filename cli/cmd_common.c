@@ -344,6 +344,23 @@ int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt 
     return -1;
 }
 
+drawbar_solver *cli_solver_new(int ok)
+{
+    drawbar_solver *solver = ok ? drawbar_solver_alloc(NULL) : NULL;
+    if (!solver)
+        cli_error_msg("out of memory");
+    return solver;
+}
+
+int cli_solver_end(drawbar_solver *solver, int rc, const char *what)
+{
+    int status = -1;
+    if (rc != DRAWBAR_OK)
+        status = cli_status_exit_e(rc, what, drawbar_solver_error(solver));
+    drawbar_solver_free(solver);
+    return status;
+}
+
 void *cli_alloc_run(size_t size)
 {
     void *p = calloc(1, size);

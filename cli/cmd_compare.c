@@ -403,11 +403,9 @@ static int model_failed(compare_cmd *C, drawbar_solver *solver, int failed,
  * written. */
 static int solve_models(compare_cmd *C)
 {
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    if (!solver) {
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(1);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     int failed, status = -1;
     int rc = cli_compare_curves(solver, &C->setup.tractor, &C->setup.soil_front,
                                 &C->setup.soil_rear, C->models, C->nmodels,

@@ -77,13 +77,10 @@ static int solve_curve(curve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
     const drawbar_soil *sf = &R->setup.soil_front, *sr = &R->setup.soil_rear;
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
     R->pts = calloc((size_t)R->npoints, sizeof *R->pts);
-    if (!solver || !R->pts) {
-        drawbar_solver_free(solver);
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(R->pts != NULL);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     int rc = drawbar_curve(solver, t, sf, sr, (int)R->npoints, R->F_max,
                            R->pts, &R->info);
     drawbar_error serr = *drawbar_solver_error(solver);

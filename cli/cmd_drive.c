@@ -97,22 +97,15 @@ static int parse_speed(drive_run *R)
 
 static int solve_drives(drive_run *R)
 {
-    drawbar_solver *ws = drawbar_solver_alloc(NULL);
     R->pm = calloc((size_t)R->npoints, sizeof *R->pm);
     R->p2 = calloc((size_t)R->npoints, sizeof *R->p2);
-    if (!ws || !R->pm || !R->p2) {
-        drawbar_solver_free(ws);
-        cli_error_msg("out of memory");
+    drawbar_solver *ws = cli_solver_new(R->pm && R->p2);
+    if (!ws)
         return CLI_EXIT_INTERNAL;
-    }
     int rc = drawbar_drive_compare(ws, &R->setup.tractor, &R->setup.soil_front,
                                    &R->setup.soil_rear, (int)R->npoints, R->pm,
                                    R->p2, &R->c);
-    drawbar_error serr = *drawbar_solver_error(ws);
-    drawbar_solver_free(ws);
-    if (rc != DRAWBAR_OK)
-        return cli_status_exit_e(rc, "compare-drive", &serr);
-    return -1;
+    return cli_solver_end(ws, rc, "compare-drive");
 }
 
 static void write_drive_csv(const drive_run *R)

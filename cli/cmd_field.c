@@ -722,13 +722,10 @@ static int parse_throttle(field_run *R)
 static int solve_field(field_run *R)
 {
     const cli_setup *su = &R->setup;
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
     R->pts = calloc((size_t)R->gb.ngears, sizeof *R->pts);
-    if (!solver || !R->pts) {
-        drawbar_solver_free(solver);
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(R->pts != NULL);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     int rc = drawbar_traction_limit(solver, &su->tractor, &su->soil_front,
                                     &su->soil_rear, &R->lim);
     R->best = -1;
@@ -743,11 +740,9 @@ static int solve_field(field_run *R)
                                  &su->soil_rear, &R->eng, &R->gb, &R->spec,
                                  R->objective, R->pts, &R->best);
     }
-    drawbar_error serr = *drawbar_solver_error(solver);
-    drawbar_solver_free(solver);
-    if (rc != DRAWBAR_OK && rc != DRAWBAR_ERANGE)
-        return cli_status_exit_e(rc, "field", &serr);
-    return -1;
+    /* DRAWBAR_ERANGE (no gear has a point) is for the report to say */
+    return cli_solver_end(solver, rc == DRAWBAR_ERANGE ? DRAWBAR_OK : rc,
+                          "field");
 }
 
 /* The table, CSV or JSON to f. */

@@ -88,23 +88,21 @@ static int parse_job(solve_run *R)
 static int solve_point(solve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    if (!solver) {
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(1);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     int rc = R->sweet ? drawbar_sweet_spot(solver, t, &R->setup.soil_front,
                                            &R->setup.soil_rear, &R->p)
                       : drawbar_solve(solver, t, &R->setup.soil_front,
                                       &R->setup.soil_rear, R->F, NULL, &R->p);
-    drawbar_error serr = *drawbar_solver_error(solver);
-    drawbar_solver_free(solver);
     if (rc == DRAWBAR_ENOEQUIL && !R->sweet) {
+        drawbar_solver_free(solver);
         cli_no_equilibrium(t, R->F, &R->p);
         return CLI_EXIT_NOEQUIL;
     }
-    if (rc != DRAWBAR_OK)
-        return cli_status_exit_e(rc, R->sweet ? "sweet spot" : "solve", &serr);
+    int status = cli_solver_end(solver, rc, R->sweet ? "sweet spot" : "solve");
+    if (status >= 0)
+        return status;
     if (R->engine_arg || R->speed_arg) {
         rc = drawbar_driveline(t, &R->p, R->omega_e, R->v, &R->e);
         if (rc != DRAWBAR_OK)

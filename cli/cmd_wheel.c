@@ -206,29 +206,22 @@ static int slips_option(wheel_run *R)
 static int solve_wheel(wheel_run *R)
 {
     R->w = calloc(R->n, sizeof *R->w);
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    if (!R->w || !solver) {
-        drawbar_solver_free(solver);
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(R->w != NULL);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     size_t failed = 0;
     R->solved = 1;
     int rc = drawbar_wheel_sweep(solver, R->r, R->b, &R->soil, R->slips, R->n,
                                  R->V, R->w, &failed);
-    drawbar_error serr = *drawbar_solver_error(solver);
-    drawbar_solver_free(solver);
     if (rc == DRAWBAR_ERANGE) {
+        drawbar_solver_free(solver);
         cli_error_msg("no equilibrium: no entry angle below 90 deg carries "
                       "%g N at slip %g on this soil", R->V, R->slips[failed]);
         return CLI_EXIT_NOEQUIL;
     }
-    if (rc != DRAWBAR_OK) {
-        char what[64];
-        snprintf(what, sizeof what, "wheel at slip %g", R->slips[failed]);
-        return cli_status_exit_e(rc, what, &serr);
-    }
-    return -1;
+    char what[64];
+    snprintf(what, sizeof what, "wheel at slip %g", R->slips[failed]);
+    return cli_solver_end(solver, rc, what);
 }
 
 static void write_wheel(const wheel_run *R)

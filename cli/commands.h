@@ -152,6 +152,16 @@ void cli_setup_title(const cli_setup *s, const char *prefix, char *buf,
  * Returns the status to exit with. */
 int cli_output_finish(cli_outfile *o, int status);
 
+/* A solver (drawbar_solver_alloc(NULL)) when ok (the command's own
+ * allocations succeeded); otherwise, or when it cannot be allocated, NULL
+ * after printing "out of memory" (exit with CLI_EXIT_INTERNAL). */
+drawbar_solver *cli_solver_new(int ok);
+
+/* Free solver after its last call returned rc: -1 (go on) for DRAWBAR_OK,
+ * else the exit status of cli_status_exit_e(rc, what, the solver's
+ * report), its message printed. */
+int cli_solver_end(drawbar_solver *solver, int rc, const char *what);
+
 /* A zeroed block of size bytes for a command's state, or NULL after
  * printing "out of memory". */
 void *cli_alloc_run(size_t size);
