@@ -1,6 +1,6 @@
 /*
  * cmd_calibrate.c -- "drawbar calibrate" and "drawbar validate" (MODEL.md
- * section 8): read test data (testdata.h), map tests to tractors, fit the
+ * section 8): read test data (drawbar_testdata_read_path), map tests to tractors, fit the
  * chosen soil parameters and eta_tr (drawbar_calib_fit) or only evaluate
  * them (drawbar_calib_validate), print the report and write DIR/soil.ini,
  * DIR/fit.csv, DIR/validation.csv and three figures per test.
@@ -25,8 +25,6 @@
 #include "drawbar_output.h"
 #include "plot.h"
 #include "plot_calibration.h"
-#include "testdata.h"
-#include "units.h"
 
 #define MAX_TESTS 32
 #define MAX_OPT 64
@@ -127,7 +125,7 @@ typedef struct {
     const cli_args *a;
     unsigned mask;
     int kind;
-    const cli_testdata *d;
+    const drawbar_testdata *d;
 } list_ctx;
 
 static int fit_name(void *user, const char *name)
@@ -162,22 +160,22 @@ static int fit_name(void *user, const char *name)
 static int channel_column(int ch)
 {
     switch (ch) {
-    case DRAWBAR_CH_ETA_T: return CLI_COL_ETA_T;
-    case DRAWBAR_CH_S_F: return CLI_COL_S_F;
-    case DRAWBAR_CH_S_R: return CLI_COL_S_R;
-    case DRAWBAR_CH_K_T: return CLI_COL_K_T;
-    case DRAWBAR_CH_M_F: return CLI_COL_M_F;
-    case DRAWBAR_CH_M_R: return CLI_COL_M_R;
-    case DRAWBAR_CH_H: return CLI_COL_H;
-    case DRAWBAR_CH_M: return CLI_COL_M;
-    default: return CLI_COL_Z;
+    case DRAWBAR_CH_ETA_T: return DRAWBAR_COL_ETA_T;
+    case DRAWBAR_CH_S_F: return DRAWBAR_COL_S_F;
+    case DRAWBAR_CH_S_R: return DRAWBAR_COL_S_R;
+    case DRAWBAR_CH_K_T: return DRAWBAR_COL_K_T;
+    case DRAWBAR_CH_M_F: return DRAWBAR_COL_M_F;
+    case DRAWBAR_CH_M_R: return DRAWBAR_COL_M_R;
+    case DRAWBAR_CH_H: return DRAWBAR_COL_H;
+    case DRAWBAR_CH_M: return DRAWBAR_COL_M;
+    default: return DRAWBAR_COL_Z;
     }
 }
 
-static int channel_in_data(const cli_testdata *d, int ch)
+static int channel_in_data(const drawbar_testdata *d, int ch)
 {
     if (ch == DRAWBAR_CH_ETA_T)
-        return d->has[CLI_COL_ETA_T] || d->has[CLI_COL_V];
+        return d->has[DRAWBAR_COL_ETA_T] || d->has[DRAWBAR_COL_V];
     return d->has[channel_column(ch)];
 }
 
@@ -244,9 +242,9 @@ static void csv_num(FILE *f, double x)
 typedef struct {
     options o;
     int kind;
-    cli_testdata d;
+    drawbar_testdata d;
     int ntests;
-    char ids[MAX_TESTS][CLI_TEST_ID_MAX];
+    char ids[MAX_TESTS][DRAWBAR_TEST_ID_MAX];
     const char *tractor_names[MAX_TESTS];
     drawbar_tractor tractors[MAX_TESTS];
     drawbar_soil soil;
@@ -364,7 +362,7 @@ static int load_tractors(run *R, cli_args *a)
             break;
         }
         const char *eq = strchr(v, '=');
-        char id[CLI_TEST_ID_MAX];
+        char id[DRAWBAR_TEST_ID_MAX];
         size_t l = (size_t)(eq - v);
         if (l == 0 || l >= sizeof id)
             return cli_usage_error(a, "--tractor '%s': expected ID=NAME|FILE", v);
@@ -415,7 +413,7 @@ static int build_obs(run *R)
         return CLI_EXIT_INTERNAL;
     }
     for (size_t i = 0; i < R->d.n; i++) {
-        const cli_data_row *row = &R->d.rows[i];
+        const drawbar_data_row *row = &R->d.rows[i];
         drawbar_calib_obs *ob = &R->obs[i];
         int t = 0;
         if (R->d.has_test)
@@ -427,25 +425,25 @@ static int build_obs(run *R)
             ob->y[ch] = NAN;
         ob->F_DP = ob->V = ob->s = NAN;
         if (R->kind == DRAWBAR_CALIB_TRACTOR) {
-            ob->F_DP = R->d.has[CLI_COL_F_DP] ? row->v[CLI_COL_F_DP]
-                     : row->v[CLI_COL_F_DP_OVER_W] * R->tractors[t].W;
+            ob->F_DP = R->d.has[DRAWBAR_COL_F_DP] ? row->v[DRAWBAR_COL_F_DP]
+                     : row->v[DRAWBAR_COL_F_DP_OVER_W] * R->tractors[t].W;
             drawbar_error de = DRAWBAR_ERROR_INIT;
             if (drawbar_testdata_eta_T(&R->d, row, R->tractors[t].W,
                                        &ob->y[DRAWBAR_CH_ETA_T], &de)) {
                 cli_error_msg("%s", de.message);
                 return CLI_EXIT_USAGE;
             }
-            ob->y[DRAWBAR_CH_S_F] = row->v[CLI_COL_S_F];
-            ob->y[DRAWBAR_CH_S_R] = row->v[CLI_COL_S_R];
-            ob->y[DRAWBAR_CH_K_T] = row->v[CLI_COL_K_T];
-            ob->y[DRAWBAR_CH_M_F] = row->v[CLI_COL_M_F];
-            ob->y[DRAWBAR_CH_M_R] = row->v[CLI_COL_M_R];
+            ob->y[DRAWBAR_CH_S_F] = row->v[DRAWBAR_COL_S_F];
+            ob->y[DRAWBAR_CH_S_R] = row->v[DRAWBAR_COL_S_R];
+            ob->y[DRAWBAR_CH_K_T] = row->v[DRAWBAR_COL_K_T];
+            ob->y[DRAWBAR_CH_M_F] = row->v[DRAWBAR_COL_M_F];
+            ob->y[DRAWBAR_CH_M_R] = row->v[DRAWBAR_COL_M_R];
         } else {
-            ob->V = row->v[CLI_COL_W];
-            ob->s = row->v[CLI_COL_S];
-            ob->y[DRAWBAR_CH_H] = row->v[CLI_COL_H];
-            ob->y[DRAWBAR_CH_M] = row->v[CLI_COL_M];
-            ob->y[DRAWBAR_CH_Z] = row->v[CLI_COL_Z];
+            ob->V = row->v[DRAWBAR_COL_W];
+            ob->s = row->v[DRAWBAR_COL_S];
+            ob->y[DRAWBAR_CH_H] = row->v[DRAWBAR_COL_H];
+            ob->y[DRAWBAR_CH_M] = row->v[DRAWBAR_COL_M];
+            ob->y[DRAWBAR_CH_Z] = row->v[DRAWBAR_COL_Z];
         }
     }
     return CLI_EXIT_OK;
@@ -455,7 +453,6 @@ static int build_obs(run *R)
 static int prepare_kind(run *R, cli_args *a)
 {
     options *o = &R->o;
-    char err[1024];
     if (!o->data)
         return cli_usage_error(a, "--data is required (see '%s --help')", a->cmd);
     R->kind = (o->radius || o->width) ? DRAWBAR_CALIB_WHEEL : DRAWBAR_CALIB_TRACTOR;
@@ -467,10 +464,10 @@ static int prepare_kind(run *R, cli_args *a)
     if (!o->radius || !o->width)
         return cli_usage_error(a, "single-wheel data need both --radius and "
                                "--width");
-    if (cli_parse_quantity(o->radius, "length", &R->r, err, sizeof err) != 0)
-        return cli_usage_error(a, "--radius: %s", err);
-    if (cli_parse_quantity(o->width, "length", &R->b, err, sizeof err) != 0)
-        return cli_usage_error(a, "--width: %s", err);
+    int pr;
+    if ((pr = cli_quantity_option(a, "--radius", o->radius, "length", &R->r)) >= 0
+        || (pr = cli_quantity_option(a, "--width", o->width, "length", &R->b)) >= 0)
+        return pr;
     if (!(R->r > 0) || !(R->b > 0))
         return cli_usage_error(a, "--radius and --width must be positive");
     return -1;
@@ -497,11 +494,12 @@ static int prepare_plots(run *R, cli_args *a)
 /* The data file and its tests. */
 static int read_data(run *R)
 {
-    char err[1024];
-    if (cli_testdata_read(R->o.data, R->kind == DRAWBAR_CALIB_TRACTOR
-                                         ? CLI_DATA_TRACTOR : CLI_DATA_WHEEL,
-                          &R->d, err, sizeof err) != 0) {
-        cli_error_msg("%s", err);
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_testdata_read_path(R->o.data, R->kind == DRAWBAR_CALIB_TRACTOR
+                                                  ? DRAWBAR_DATA_TRACTOR
+                                                  : DRAWBAR_DATA_WHEEL,
+                                   &R->d, &e) != DRAWBAR_OK) {
+        cli_error_msg("%s", e.message);
         return CLI_EXIT_USAGE;
     }
     if (R->d.has_test) {
@@ -596,35 +594,40 @@ static void base_spec(run *R)
     sp->fit = o->validate ? 0u : drawbar_calib_default_fit(R->kind);
 }
 
+/* A list option (--fit PARAMS, --channels CHANNELS) into *mask, when
+ * given: f checks and adds one name; what names the items. */
+static int list_option(list_ctx *lc, const char *opt, const char *list,
+                       name_fn f, const char *what, unsigned *mask)
+{
+    if (!list)
+        return -1;
+    lc->mask = 0u;
+    int n = split_list(list, f, lc);
+    if (n < 0)
+        return CLI_EXIT_USAGE;
+    if (n == 0)
+        return cli_usage_error(lc->a, "%s: no %s given", opt, what);
+    *mask = lc->mask;
+    return -1;
+}
+
 /* --fit and --channels (default: every wheel channel in the data). */
 static int parse_fit_channels(run *R, cli_args *a)
 {
     const options *o = &R->o;
     drawbar_calib_spec *sp = &R->spec;
     list_ctx lc = {a, 0u, R->kind, &R->d};
-    if (o->fit) {
-        int n = split_list(o->fit, fit_name, &lc);
-        if (n < 0)
-            return CLI_EXIT_USAGE;
-        if (n == 0)
-            return cli_usage_error(a, "--fit: no parameter given");
-        sp->fit = lc.mask;
-    }
-    lc.mask = 0u;
-    if (o->channels) {
-        int n = split_list(o->channels, channel_name, &lc);
-        if (n < 0)
-            return CLI_EXIT_USAGE;
-        if (n == 0)
-            return cli_usage_error(a, "--channels: no channel given");
-        sp->channels = lc.mask;
-    } else if (R->kind == DRAWBAR_CALIB_WHEEL) {
+    int pr = list_option(&lc, "--fit", o->fit, fit_name, "parameter", &sp->fit);
+    if (pr < 0)
+        pr = list_option(&lc, "--channels", o->channels, channel_name,
+                         "channel", &sp->channels);
+    if (pr < 0 && !o->channels && R->kind == DRAWBAR_CALIB_WHEEL) {
         sp->channels = 0u;
         for (int ch = DRAWBAR_CH_H; ch <= DRAWBAR_CH_Z; ch++)
             if (channel_in_data(&R->d, ch))
                 sp->channels |= 1u << ch;
     }
-    return -1;
+    return pr;
 }
 
 /* NAME of "NAME=VALUE" into name (size 32): 0, or -1 without '='. */
@@ -664,7 +667,6 @@ static int parse_scales(run *R, cli_args *a)
 /* --bounds PARAM=LO:HI. */
 static int parse_bounds(run *R, cli_args *a)
 {
-    char err[1024];
     for (int i = 0; i < R->o.nbounds; i++) {
         const char *v = R->o.bounds[i], *val;
         char name[32];
@@ -679,11 +681,14 @@ static int parse_bounds(run *R, cli_args *a)
             return cli_usage_error(a, "--bounds '%s': expected PARAM=LO:HI", v);
         memcpy(lo_s, val, (size_t)(colon - val));
         lo_s[colon - val] = '\0';
+        char label[48];
+        snprintf(label, sizeof label, "--bounds %s", name);
         double lo, hi;
-        if (cli_parse_quantity(lo_s, param_dimension(k), &lo, err, sizeof err) != 0
-            || cli_parse_quantity(colon + 1, param_dimension(k), &hi, err,
-                                  sizeof err) != 0)
-            return cli_usage_error(a, "--bounds %s: %s", name, err);
+        int pr;
+        if ((pr = cli_quantity_option(a, label, lo_s, param_dimension(k), &lo)) >= 0
+            || (pr = cli_quantity_option(a, label, colon + 1, param_dimension(k),
+                                         &hi)) >= 0)
+            return pr;
         R->spec.lower[k] = lo;
         R->spec.upper[k] = hi;
     }
@@ -1143,7 +1148,7 @@ static int write_outputs(const run *R, int argc, char **argv)
 
 static void run_free(run *R)
 {
-    cli_testdata_free(&R->d);
+    drawbar_testdata_free(&R->d);
     free(R->obs);
     drawbar_calib_result_free(&R->res);
 }

@@ -8,6 +8,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <signal.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,7 +18,6 @@
 #include "drawbar_io.h"
 #include "output.h"
 #include "plot.h"
-#include "units.h"
 
 const char cli_setup_help[] =
     "  --tractor NAME|FILE     tractor preset or INI file (default: standard)\n"
@@ -48,6 +48,27 @@ void cli_setup_init(cli_setup *s)
     s->tractor_arg = "standard";
 }
 
+/* --drive MODE, kept as a --set "drive=MODE": 1 taken or -1 (printed). */
+static int drive_option(cli_setup *s, cli_args *a)
+{
+    const char *v = cli_args_value(a);
+    if (!v)
+        return -1;
+    int d = drawbar_drive_index(v);
+    if (d < 0) {
+        cli_usage_error(a, "--drive: '%s' is not a drive mode: allowed "
+                        "mfwd, 2wd", v);
+        return -1;
+    }
+    if (s->nsets >= CLI_MAX_SETS) {
+        cli_usage_error(a, "too many --set and --drive options (at most "
+                        "%d)", CLI_MAX_SETS);
+        return -1;
+    }
+    s->sets[s->nsets++] = d == DRAWBAR_DRIVE_2WD ? drive_2wd : drive_mfwd;
+    return 1;
+}
+
 int cli_setup_option(cli_setup *s, cli_args *a)
 {
     const char **slot = NULL;
@@ -61,38 +82,17 @@ int cli_setup_option(cli_setup *s, cli_args *a)
         slot = &s->soil_rear_arg;
     else if (cli_args_is(a, "--wheel-model"))
         slot = &s->wheel_model_arg;
-    else if (cli_args_is(a, "--set")) {
-        if (s->nsets >= CLI_MAX_SETS) {
-            cli_usage_error(a, "too many --set options (at most %d)",
-                            CLI_MAX_SETS);
-            return -1;
-        }
-        slot = &s->sets[s->nsets++];
-    } else if (cli_args_is(a, "--drive")) {
-        const char *v = cli_args_value(a);
-        if (!v)
-            return -1;
-        int d = drawbar_drive_index(v);
-        if (d < 0) {
-            cli_usage_error(a, "--drive: '%s' is not a drive mode: allowed "
-                            "mfwd, 2wd", v);
-            return -1;
-        }
-        if (s->nsets >= CLI_MAX_SETS) {
-            cli_usage_error(a, "too many --set and --drive options (at most "
-                            "%d)", CLI_MAX_SETS);
-            return -1;
-        }
-        s->sets[s->nsets++] = d == DRAWBAR_DRIVE_2WD ? drive_2wd : drive_mfwd;
-        return 1;
-    } else {
+    else if (cli_args_is(a, "--drive"))
+        return drive_option(s, a);
+    else if (!cli_args_is(a, "--set"))
         return 0;
-    }
-    const char *v = cli_args_value(a);
-    if (!v)
+    else if (s->nsets < CLI_MAX_SETS)
+        slot = &s->sets[s->nsets++];
+    else {
+        cli_usage_error(a, "too many --set options (at most %d)", CLI_MAX_SETS);
         return -1;
-    *slot = v;
-    return 1;
+    }
+    return (*slot = cli_args_value(a)) ? 1 : -1;
 }
 
 const drawbar_tractor_preset *cli_find_tractor_preset(const char *name)
@@ -240,17 +240,6 @@ int cli_status_exit_e(int status, const char *what, const drawbar_error *e)
     }
 }
 
-int cli_parse_pull(const char *text, double W, double *F, char *err,
-                   size_t errlen)
-{
-    drawbar_error e = DRAWBAR_ERROR_INIT;
-    if (drawbar_pull_parse(text, W, F, &e) == DRAWBAR_OK)
-        return 0;
-    if (err && errlen)
-        cli_copy_msg(err, errlen, e.message);
-    return -1;
-}
-
 int cli_finish_stdout(int status)
 {
     errno = 0;
@@ -307,10 +296,17 @@ void cli_no_equilibrium(const drawbar_tractor *t, double F,
 static int take_option(cli_args *a, const cli_opt *opts)
 {
     const cli_opt *o = opts;
-    while (o->name && !cli_args_is(a, o->name))
+    while (o->name && (a->positional ? o->name[0] != '\0'
+                                     : !cli_args_is(a, o->name)))
         o++;
     if (!o->name)
         return 0;
+    if (a->positional) {
+        if (*o->count >= o->max)
+            return 0;
+        o->value[(*o->count)++] = a->arg;
+        return 1;
+    }
     if (!o->value) {
         if (cli_args_flag(a))
             return -1;
@@ -352,6 +348,23 @@ int cli_setup_parse(cli_args *a, cli_setup *s, const char *usage, const cli_opt 
     return -1;
 }
 
+drawbar_solver *cli_solver_new(int ok)
+{
+    drawbar_solver *solver = ok ? drawbar_solver_alloc(NULL) : NULL;
+    if (!solver)
+        cli_error_msg("out of memory");
+    return solver;
+}
+
+int cli_solver_end(drawbar_solver *solver, int rc, const char *what)
+{
+    int status = -1;
+    if (rc != DRAWBAR_OK)
+        status = cli_status_exit_e(rc, what, drawbar_solver_error(solver));
+    drawbar_solver_free(solver);
+    return status;
+}
+
 void *cli_alloc_run(size_t size)
 {
     void *p = calloc(1, size);
@@ -377,12 +390,30 @@ int cli_plot_option(cli_args *a, const char *plot_arg)
     return -1;
 }
 
+int cli_quantity_option(cli_args *a, const char *name, const char *text,
+                        const char *dimension, double *value)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_quantity_parse(text, dimension, value, &e) != DRAWBAR_OK)
+        return cli_usage_error(a, "%s: %s", name, e.message);
+    return -1;
+}
+
+int cli_pull_option(cli_args *a, const char *name, const char *text, double W,
+                    double *F)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_pull_parse(text, W, F, &e) != DRAWBAR_OK)
+        return cli_usage_error(a, "%s: %s", name, e.message);
+    return -1;
+}
+
 int cli_positive_option(cli_args *a, const char *name, const char *text,
                         const char *dimension, double *value)
 {
-    char err[512];
-    if (cli_parse_quantity(text, dimension, value, err, sizeof err) != 0)
-        return cli_usage_error(a, "%s: %s", name, err);
+    int pr = cli_quantity_option(a, name, text, dimension, value);
+    if (pr >= 0)
+        return pr;
     if (!(*value > 0))
         return cli_usage_error(a, "%s: must be positive", name);
     return -1;
@@ -402,12 +433,12 @@ int cli_points_option(cli_args *a, const char *points_arg, long *npoints)
 int cli_max_pull_option(cli_args *a, const char *name, const char *max_arg,
                         double W, double *F_max)
 {
-    char err[512];
     *F_max = 0.0;
     if (!max_arg)
         return -1;
-    if (cli_parse_pull(max_arg, W, F_max, err, sizeof err) != 0)
-        return cli_usage_error(a, "%s: %s", name, err);
+    int pr = cli_pull_option(a, name, max_arg, W, F_max);
+    if (pr >= 0)
+        return pr;
     if (!(*F_max > 0))
         return cli_usage_error(a, "%s: must be positive", name);
     return -1;
@@ -495,10 +526,18 @@ int cli_out_open(drawbar_outfile *o, const char *path, int mode, char *err,
                  size_t errlen)
 {
     drawbar_error e = DRAWBAR_ERROR_INIT;
-    if (drawbar_outfile_open(o, path, mode, &e) != DRAWBAR_OK)
-        return copy_err(&e, err, errlen);
-    temp_register(o);
-    return 0;
+    /* no SIGINT/SIGTERM between the temporary file's creation and its
+     * registration for the handler's clean-up */
+    sigset_t block, old;
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    sigprocmask(SIG_BLOCK, &block, &old);
+    int rc = drawbar_outfile_open(o, path, mode, &e);
+    if (rc == DRAWBAR_OK)
+        temp_register(o);
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    return rc != DRAWBAR_OK ? copy_err(&e, err, errlen) : 0;
 }
 
 int cli_out_commit(drawbar_outfile *o, char *err, size_t errlen)

@@ -20,7 +20,6 @@
 #include "output.h"
 #include "plot.h"
 #include "plot_field.h"
-#include "units.h"
 
 #define PI_ 3.14159265358979323846
 #define TO_RPM (30.0 / PI_)
@@ -654,11 +653,11 @@ static int parse_job(field_run *R)
 {
     cli_args *a = &R->a;
     drawbar_field_spec *spec = &R->spec;
-    char err[512];
+    int pr;
     if (R->pull_arg) {
-        if (cli_parse_pull(R->pull_arg, R->setup.tractor.W, &spec->F_DP, err,
-                           sizeof err) != 0)
-            return cli_usage_error(a, "--pull: %s", err);
+        if ((pr = cli_pull_option(a, "--pull", R->pull_arg, R->setup.tractor.W,
+                                  &spec->F_DP)) >= 0)
+            return pr;
         if (!(spec->F_DP >= 0))
             return cli_usage_error(a, "--pull: must not be negative");
     } else {
@@ -674,9 +673,9 @@ static int parse_job(field_run *R)
         spec->width = impf.working_width;
     }
     if (R->width_arg) {
-        if (cli_parse_quantity(R->width_arg, "length", &spec->width, err,
-                               sizeof err) != 0)
-            return cli_usage_error(a, "--working-width: %s", err);
+        if ((pr = cli_quantity_option(a, "--working-width", R->width_arg,
+                                      "length", &spec->width)) >= 0)
+            return pr;
         if (!(spec->width > 0 && spec->width < 100))
             return cli_usage_error(a, "--working-width: must be above 0 and "
                                    "below 100 m");
@@ -723,13 +722,10 @@ static int parse_throttle(field_run *R)
 static int solve_field(field_run *R)
 {
     const cli_setup *su = &R->setup;
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
     R->pts = calloc((size_t)R->gb.ngears, sizeof *R->pts);
-    if (!solver || !R->pts) {
-        drawbar_solver_free(solver);
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(R->pts != NULL);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     int rc = drawbar_traction_limit(solver, &su->tractor, &su->soil_front,
                                     &su->soil_rear, &R->lim);
     R->best = -1;
@@ -744,11 +740,9 @@ static int solve_field(field_run *R)
                                  &su->soil_rear, &R->eng, &R->gb, &R->spec,
                                  R->objective, R->pts, &R->best);
     }
-    drawbar_error serr = *drawbar_solver_error(solver);
-    drawbar_solver_free(solver);
-    if (rc != DRAWBAR_OK && rc != DRAWBAR_ERANGE)
-        return cli_status_exit_e(rc, "field", &serr);
-    return -1;
+    /* DRAWBAR_ERANGE (no gear has a point) is for the report to say */
+    return cli_solver_end(solver, rc == DRAWBAR_ERANGE ? DRAWBAR_OK : rc,
+                          "field");
 }
 
 /* The table, CSV or JSON to f. */

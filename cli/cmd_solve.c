@@ -8,7 +8,6 @@
 
 #include "commands.h"
 #include "output.h"
-#include "units.h"
 
 static const char solve_usage[] =
     "Usage: drawbar solve [--tractor NAME|FILE] [--soil NAME|FILE]\n"
@@ -70,14 +69,12 @@ static int parse_solve_args(solve_run *R)
 static int parse_job(solve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
-    char err[256];
     R->sweet = strcmp(R->pull_arg, "sweet") == 0;
-    if (!R->sweet && cli_parse_pull(R->pull_arg, t->W, &R->F, err, sizeof err) != 0)
-        return cli_usage_error(&R->a, "--pull: %s", err);
+    int pr = R->sweet ? -1 : cli_pull_option(&R->a, "--pull", R->pull_arg,
+                                             t->W, &R->F);
     R->omega_e = -1.0;
     R->v = -1.0;
-    int pr = -1;
-    if (R->engine_arg)
+    if (pr < 0 && R->engine_arg)
         pr = cli_positive_option(&R->a, "--engine-speed", R->engine_arg,
                                  "angular_speed", &R->omega_e);
     if (pr < 0 && R->speed_arg)
@@ -91,23 +88,21 @@ static int parse_job(solve_run *R)
 static int solve_point(solve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    if (!solver) {
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(1);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     int rc = R->sweet ? drawbar_sweet_spot(solver, t, &R->setup.soil_front,
                                            &R->setup.soil_rear, &R->p)
                       : drawbar_solve(solver, t, &R->setup.soil_front,
                                       &R->setup.soil_rear, R->F, NULL, &R->p);
-    drawbar_error serr = *drawbar_solver_error(solver);
-    drawbar_solver_free(solver);
     if (rc == DRAWBAR_ENOEQUIL && !R->sweet) {
+        drawbar_solver_free(solver);
         cli_no_equilibrium(t, R->F, &R->p);
         return CLI_EXIT_NOEQUIL;
     }
-    if (rc != DRAWBAR_OK)
-        return cli_status_exit_e(rc, R->sweet ? "sweet spot" : "solve", &serr);
+    int status = cli_solver_end(solver, rc, R->sweet ? "sweet spot" : "solve");
+    if (status >= 0)
+        return status;
     if (R->engine_arg || R->speed_arg) {
         rc = drawbar_driveline(t, &R->p, R->omega_e, R->v, &R->e);
         if (rc != DRAWBAR_OK)

@@ -10,7 +10,6 @@
 
 #include "commands.h"
 #include "output.h"
-#include "units.h"
 
 static const char wheel_usage[] =
     "Usage: drawbar wheel --radius R --width B --load V --slip S\n"
@@ -54,14 +53,11 @@ static int is_soil_key(const char *assignment)
 static int parse_slips(cli_args *a, const char *text, double **slips,
                        size_t *count)
 {
-    char err[256];
     const char *c1 = strchr(text, ':');
     if (!c1) {
         double s;
-        if (cli_parse_quantity(text, "ratio", &s, err, sizeof err) != 0) {
-            cli_usage_error(a, "--slip: %s", err);
+        if (cli_quantity_option(a, "--slip", text, "ratio", &s) >= 0)
             return -1;
-        }
         *slips = malloc(sizeof **slips);
         if (!*slips) {
             cli_error_msg("out of memory");
@@ -88,11 +84,9 @@ static int parse_slips(cli_args *a, const char *text, double **slips,
     memcpy(part[1], c1 + 1, l1);
     part[1][l1] = '\0';
     double lo, hi;
-    if (cli_parse_quantity(part[0], "ratio", &lo, err, sizeof err) != 0
-        || cli_parse_quantity(part[1], "ratio", &hi, err, sizeof err) != 0) {
-        cli_usage_error(a, "--slip: %s", err);
+    if (cli_quantity_option(a, "--slip", part[0], "ratio", &lo) >= 0
+        || cli_quantity_option(a, "--slip", part[1], "ratio", &hi) >= 0)
         return -1;
-    }
     long n;
     strcpy(a->name, "--slip COUNT");
     if (cli_args_int(a, c2 + 1, 1, 100000, &n) != 0)
@@ -153,13 +147,11 @@ static int parse_wheel_args(wheel_run *R)
 static int parse_rig(wheel_run *R)
 {
     cli_args *a = &R->a;
-    char err[256];
-    if (cli_parse_quantity(R->radius_arg, "length", &R->r, err, sizeof err) != 0)
-        return cli_usage_error(a, "--radius: %s", err);
-    if (cli_parse_quantity(R->width_arg, "length", &R->b, err, sizeof err) != 0)
-        return cli_usage_error(a, "--width: %s", err);
-    if (cli_parse_quantity(R->load_arg, "force", &R->V, err, sizeof err) != 0)
-        return cli_usage_error(a, "--load: %s", err);
+    int pr;
+    if ((pr = cli_quantity_option(a, "--radius", R->radius_arg, "length", &R->r)) >= 0
+        || (pr = cli_quantity_option(a, "--width", R->width_arg, "length", &R->b)) >= 0
+        || (pr = cli_quantity_option(a, "--load", R->load_arg, "force", &R->V)) >= 0)
+        return pr;
     if (!(R->r > 0))
         return cli_usage_error(a, "--radius: must be positive");
     if (!(R->b > 0))
@@ -214,29 +206,22 @@ static int slips_option(wheel_run *R)
 static int solve_wheel(wheel_run *R)
 {
     R->w = calloc(R->n, sizeof *R->w);
-    drawbar_solver *solver = drawbar_solver_alloc(NULL);
-    if (!R->w || !solver) {
-        drawbar_solver_free(solver);
-        cli_error_msg("out of memory");
+    drawbar_solver *solver = cli_solver_new(R->w != NULL);
+    if (!solver)
         return CLI_EXIT_INTERNAL;
-    }
     size_t failed = 0;
     R->solved = 1;
     int rc = drawbar_wheel_sweep(solver, R->r, R->b, &R->soil, R->slips, R->n,
                                  R->V, R->w, &failed);
-    drawbar_error serr = *drawbar_solver_error(solver);
-    drawbar_solver_free(solver);
     if (rc == DRAWBAR_ERANGE) {
+        drawbar_solver_free(solver);
         cli_error_msg("no equilibrium: no entry angle below 90 deg carries "
                       "%g N at slip %g on this soil", R->V, R->slips[failed]);
         return CLI_EXIT_NOEQUIL;
     }
-    if (rc != DRAWBAR_OK) {
-        char what[64];
-        snprintf(what, sizeof what, "wheel at slip %g", R->slips[failed]);
-        return cli_status_exit_e(rc, what, &serr);
-    }
-    return -1;
+    char what[64];
+    snprintf(what, sizeof what, "wheel at slip %g", R->slips[failed]);
+    return cli_solver_end(solver, rc, what);
 }
 
 static void write_wheel(const wheel_run *R)

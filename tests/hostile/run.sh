@@ -163,16 +163,31 @@ check "study --out with a symlink kmopt.csv: refused (exit $rc), link and target
     $([ $rc -eq 5 ] && [ -L ln/kmopt.csv ] && [ "$(cat elsewhere.csv)" = precious ] && cmp -s ln/manifest.txt ln.old && echo 0 || echo 1) "$(cat err.txt)"
 
 # ---- two runs into one folder --------------------------------------------
-"$D" study --levels 4 --quiet --out two >out1.txt 2>err1.txt &
+# the lock, deterministically: hold it from the shell (flock(1) on the
+# library's lock file) and start a study into the folder
+"$D" study --levels 3 --no-plots --quiet --out two >/dev/null 2>&1
+cp two/manifest.txt two.old
+flock two/.drawbar.lock sleep 5 &
+holder=$!
+for _ in $(seq 100); do flock -n two/.drawbar.lock true 2>/dev/null || break; sleep 0.05; done
+"$D" study --levels 4 --no-plots --quiet --out two >out2.txt 2>err2.txt
+rc2=$?
+kill $holder 2>/dev/null; wait $holder 2>/dev/null
+check "study into a folder locked by another run: fails (exit $rc2 = 5) with the lock message, folder unchanged" \
+    $([ $rc2 -eq 5 ] && grep -q "is in use by another drawbar run" err2.txt && cmp -s two/manifest.txt two.old && [ -z "$(verify two)" ] && echo 0 || echo 1) "$(cat err2.txt)"
+
+# two real runs at once: each either runs or is refused by the lock, and
+# the folder holds one whole set
+"$D" study --levels 4 --quiet --out two2 >out1.txt 2>err1.txt &
 pid=$!
-sleep 0.3
-"$D" study --levels 3 --no-plots --quiet --out two >out2.txt 2>err2.txt
+sleep 0.1
+"$D" study --levels 3 --no-plots --quiet --out two2 >out2.txt 2>err2.txt
 rc2=$?
 wait $pid 2>/dev/null
 rc1=$?
-why=$(verify two)
-check "two studies into one --out: second fails (exit $rc2) with the lock message, first ok ($rc1), one whole set" \
-    $([ $rc1 -eq 0 ] && [ $rc2 -eq 5 ] && grep -q "is in use by another drawbar run" err2.txt && [ -z "$why" ] && grep -q "levels 4" two/manifest.txt && echo 0 || echo 1) "$why $(cat err2.txt)"
+why=$(verify two2)
+check "two studies into one --out at once: each runs or is refused by the lock (exit $rc1, $rc2), one whole set" \
+    $([ -z "$why" ] && { [ $rc1 -eq 0 ] || grep -q "is in use" err1.txt; } && { [ $rc2 -eq 0 ] || grep -q "is in use" err2.txt; } && echo 0 || echo 1) "$why $(cat err1.txt err2.txt)"
 
 "$D" "${CAL_OLD[@]}" >/dev/null 2>&1 &
 pid=$!
