@@ -3,6 +3,7 @@
  */
 #include "args.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -50,17 +51,33 @@ int cli_args_is(const cli_args *a, const char *name)
     return !a->positional && strcmp(a->name, name) == 0;
 }
 
+/* 1 when an argument in a value's place looks like an option itself: "--"
+ * and a letter ("--pull"), "--" or "-h".  Negative numbers ("-0.1",
+ * "-5kN") and "-" (standard input/output) do not. */
+static int looks_like_option(const char *v)
+{
+    return (v[0] == '-' && v[1] == '-' && isalpha((unsigned char)v[2]))
+           || strcmp(v, "--") == 0 || strcmp(v, "-h") == 0;
+}
+
 const char *cli_args_value(cli_args *a)
 {
     if (a->inline_value)
         return a->inline_value;
     if (a->i + 1 >= a->argc) {
-        fprintf(stderr, "%s: option %s needs a value (see '%s --help')\n",
+        fprintf(stderr, "%s: %s: missing value (see '%s --help')\n",
                 a->cmd, a->name, a->cmd);
         return NULL;
     }
+    const char *v = a->argv[a->i + 1];
+    if (looks_like_option(v)) {
+        fprintf(stderr, "%s: %s: missing value (got the option %s; write "
+                "%s=%s if that is the value)\n", a->cmd, a->name, v, a->name,
+                v);
+        return NULL;
+    }
     a->i++;
-    return a->argv[a->i];
+    return v;
 }
 
 int cli_args_flag(const cli_args *a)

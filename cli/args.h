@@ -58,7 +58,11 @@ int cli_args_is(const cli_args *a, const char *name);
 
 /* The value of the current option: the inline "=value" or the next
  * argument (which is then consumed).  When there is none, prints
- * "CMD: option --pull needs a value" to stderr and returns NULL. */
+ * "CMD: --pull: missing value" to stderr and returns NULL; so it does when
+ * the next argument looks like an option ("--" and a letter, "--", "-h":
+ * "CMD: --tractor: missing value (got the option --pull; ...)") -- a value
+ * that really starts so is given inline, "--tractor=--odd-name".  Negative
+ * numbers ("--slip -0.1") and "-" are values. */
 const char *cli_args_value(cli_args *a);
 
 /* For a flag that takes no value: returns 0, or prints

@@ -103,9 +103,11 @@ typedef struct {
 typedef int (*name_fn)(void *user, const char *name);
 static int split_list(const char *list, name_fn f, void *user)
 {
-    char buf[512];
-    if (strlen(list) >= sizeof buf)
+    char *buf = malloc(strlen(list) + 1); /* any length: no silent cap */
+    if (!buf) {
+        cli_error_msg("out of memory");
         return -1;
+    }
     strcpy(buf, list);
     char *save = NULL;
     int n = 0;
@@ -115,10 +117,13 @@ static int split_list(const char *list, name_fn f, void *user)
         size_t l = strlen(t);
         while (l > 0 && t[l - 1] == ' ')
             t[--l] = '\0';
-        if (f(user, t) != 0)
-            return -1;
+        if (f(user, t) != 0) {
+            n = -1;
+            break;
+        }
         n++;
     }
+    free(buf);
     return n;
 }
 
