@@ -390,7 +390,8 @@ static int load_tractors(run *R, cli_args *a)
         if (!R->tractor_names[t]) {
             int line = 0;
             for (size_t i = 0; i < R->d.n; i++)
-                if (strcmp(R->d.rows[i].test, R->ids[t]) == 0) {
+                if (R->d.rows[i].test >= 0
+                    && strcmp(R->d.tests[R->d.rows[i].test], R->ids[t]) == 0) {
                     line = R->d.rows[i].line;
                     break;
                 }
@@ -422,9 +423,9 @@ static int build_obs(run *R)
         const cli_data_row *row = &R->d.rows[i];
         drawbar_calib_obs *ob = &R->obs[i];
         int t = 0;
-        if (R->d.has_test)
+        if (R->d.has_test && row->test >= 0)
             for (int k = 0; k < R->ntests; k++)
-                if (strcmp(R->ids[k], row->test) == 0)
+                if (strcmp(R->ids[k], R->d.tests[row->test]) == 0)
                     t = k;
         ob->test = t;
         for (int ch = 0; ch < NCH; ch++)
@@ -549,21 +550,21 @@ static int apply_sets(run *R)
     const options *o = &R->o;
     drawbar_error e;
     memset(&e, 0, sizeof e);
-    for (int i = 0; i < o->nsets; i++) {
-        drawbar_soil scratch = R->soil;
-        drawbar_tractor st;
-        (void)drawbar_tractor_preset_get("standard", &st);
-        for (int t = 0; R->kind == DRAWBAR_CALIB_TRACTOR && t < R->ntests; t++) {
-            drawbar_soil s1 = R->soil, s2 = R->soil;
-            if (drawbar_apply_set(o->sets[i], &R->tractors[t], &s1, &s2, &e) != DRAWBAR_OK) {
-                print_cli_error(&e);
-                return CLI_EXIT_USAGE;
-            }
-        }
-        if (drawbar_apply_set(o->sets[i], &st, &R->soil, &scratch, &e) != DRAWBAR_OK) {
+    size_t ns = (size_t)o->nsets;
+    for (int t = 0; R->kind == DRAWBAR_CALIB_TRACTOR && t < R->ntests; t++) {
+        drawbar_soil s1 = R->soil, s2 = R->soil;
+        if (drawbar_apply_sets(o->sets, ns, &R->tractors[t], &s1, &s2, &e)
+            != DRAWBAR_OK) {
             print_cli_error(&e);
             return CLI_EXIT_USAGE;
         }
+    }
+    drawbar_soil scratch = R->soil;
+    drawbar_tractor st;
+    (void)drawbar_tractor_preset_get("standard", &st);
+    if (drawbar_apply_sets(o->sets, ns, &st, &R->soil, &scratch, &e) != DRAWBAR_OK) {
+        print_cli_error(&e);
+        return CLI_EXIT_USAGE;
     }
     drawbar_error cerr_;
     if (drawbar_soil_check(&R->soil, &cerr_) != DRAWBAR_OK) {

@@ -200,12 +200,10 @@ int cli_setup_load(cli_setup *s)
     int rc = load_soils(s, &err);
     if (rc != CLI_EXIT_OK)
         return rc;
-    for (int i = 0; i < s->nsets; i++) {
-        if (drawbar_apply_set(s->sets[i], &s->tractor, &s->soil_front,
-                              &s->soil_rear, &err) != DRAWBAR_OK) {
-            print_input_error(&err);
-            return CLI_EXIT_USAGE;
-        }
+    if (drawbar_apply_sets(s->sets, (size_t)s->nsets, &s->tractor,
+                           &s->soil_front, &s->soil_rear, &err) != DRAWBAR_OK) {
+        print_input_error(&err);
+        return CLI_EXIT_USAGE;
     }
     return check_setup(s);
 }

@@ -115,8 +115,14 @@ int cmd_show(int argc, char **argv)
     } else {
         (void)drawbar_tractor_preset_get("standard", &t);
     }
-    drawbar_tractor t0 = t;
-    drawbar_soil s0 = front;
+    drawbar_tractor t0 = t, all_t = t;
+    drawbar_soil s0 = front, all_f = front, all_r = front;
+    /* the whole list first: conflicts, and derived keys after the rest */
+    if (drawbar_apply_sets(sets, (size_t)nsets, &all_t, &all_f, &all_r, &err)
+        != DRAWBAR_OK) {
+        cli_error_msg("%s", err.message);
+        return CLI_EXIT_USAGE;
+    }
     for (int i = 0; i < nsets; i++) {
         drawbar_soil before = front;
         rear = front;
@@ -132,6 +138,8 @@ int cmd_show(int argc, char **argv)
             return cli_usage_error(&a, "--set %s: not a %s parameter", sets[i],
                                    what);
     }
+    t = all_t; /* the values of the whole list (derived keys last) */
+    front = all_f;
     drawbar_error cerr_;
     if (is_tractor ? drawbar_tractor_check(&t, &cerr_)
                    : drawbar_soil_check(&front, &cerr_)) {

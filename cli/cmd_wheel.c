@@ -181,17 +181,16 @@ static int load_rig_soil(wheel_run *R)
         return CLI_EXIT_USAGE;
     }
     (void)drawbar_tractor_preset_get("standard", &scratch_tractor);
-    for (int i = 0; i < R->nsets; i++) {
+    for (int i = 0; i < R->nsets; i++)
         if (!is_soil_key(R->sets[i]))
             return cli_usage_error(&R->a, "--set: '%s': only soil parameters "
                                    "can be set here (see 'drawbar show soil "
                                    "lete-sand')", R->sets[i]);
-        scratch_soil = R->soil;
-        if (drawbar_apply_set(R->sets[i], &scratch_tractor, &R->soil,
-                              &scratch_soil, &cerr) != DRAWBAR_OK) {
-            cli_error_msg("%s", cerr.message);
-            return CLI_EXIT_USAGE;
-        }
+    scratch_soil = R->soil;
+    if (drawbar_apply_sets(R->sets, (size_t)R->nsets, &scratch_tractor,
+                           &R->soil, &scratch_soil, &cerr) != DRAWBAR_OK) {
+        cli_error_msg("%s", cerr.message);
+        return CLI_EXIT_USAGE;
     }
     if (drawbar_soil_check(&R->soil, &cerr) != DRAWBAR_OK) {
         cli_error_msg("soil %s: %s", R->soil_arg, cerr.message);

@@ -41,9 +41,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (size_t i = 0; i < d.n; i++) {
         const drawbar_data_row *r = &d.rows[i];
         FUZZ_ASSERT(r->line >= 2);
-        FUZZ_ASSERT(memchr(r->test, '\0', sizeof r->test) != NULL);
         if (d.has_test)
-            FUZZ_ASSERT(drawbar_testdata_test_index(&d, r->test) >= 0);
+            FUZZ_ASSERT(r->test >= 0 && r->test < d.ntests
+                        && drawbar_testdata_test_index(&d, d.tests[r->test])
+                               == r->test);
+        else
+            FUZZ_ASSERT(r->test == -1);
         for (int c = 0; c < DRAWBAR_NCOLS; c++)
             FUZZ_ASSERT(isnan(r->v[c]) || isfinite(r->v[c]));
         FUZZ_ASSERT(nan_or_in(r->v[DRAWBAR_COL_F_DP], 0.0, 1, INFINITY));

@@ -315,6 +315,13 @@ DRAWBAR_API const drawbar_param *drawbar_tractor_params(size_t *count);
 DRAWBAR_API int drawbar_tractor_set(drawbar_tractor *t, const char *name, double value);
 DRAWBAR_API int drawbar_tractor_get(const drawbar_tractor *t, const char *name, double *value);
 
+/* The primary parameter that the tractor parameter name stores into: name
+ * itself for a primary, "W" for mass, "K_M" for front_axle_share, l1 and
+ * l2, "L" for lead and tau_d, "r_f" for K_W; NULL for an unknown name.  Two
+ * names with the same primary give one value: a tractor file, --set list or
+ * study gives only one of them. */
+DRAWBAR_API const char *drawbar_tractor_param_primary(const char *name);
+
 /* Check a whole tractor: every field finite and within its range, the hitch
  * below the top of the rear tyres (h < 2 r_r, so that the moment arm h - r_r
  * of (2.1) lies within the wheel), and a known drive mode.  Same message
@@ -1351,8 +1358,10 @@ typedef struct {
  */
 DRAWBAR_API void drawbar_study_default(drawbar_study_spec *spec);
 
-/* Check a spec: known, distinct, numeric parameter names, ranges inside the
- * parameters' physical ranges, level counts, pull, delta, soils, tractor.
+/* Check a spec: known, distinct, numeric parameter names (no two that set
+ * the same primary, such as K_M and its alias front_axle_share: see
+ * drawbar_tractor_param_primary), ranges inside the parameters' physical
+ * ranges, level counts, pull, delta, soils, tractor.
  * DRAWBAR_EINVAL / DRAWBAR_EUNKNOWN with a report in *err (key, value,
  * "key: why"; err may be NULL). */
 DRAWBAR_API int drawbar_study_check(const drawbar_study_spec *spec, drawbar_error *err);

@@ -96,8 +96,19 @@ extern "C" {
 #define DRAWBAR_IO_FILE_MAX (1L << 20)
 /* The longest line of an INI file, characters (without the line end). */
 #define DRAWBAR_IO_LINE_MAX 65536
-/* The largest CSV test-data file, bytes. */
-#define DRAWBAR_IO_CSV_MAX (64L << 20)
+/* The largest CSV test-data file, bytes.  The test-data reader streams:
+ * its memory is the rows read (sizeof (drawbar_data_row) each, ~140 bytes)
+ * and one line, not the file. */
+#define DRAWBAR_IO_CSV_MAX (1L << 30)
+/* The other limits of a test-data file; each is reported by name when
+ * reached ("tests.csv:7: line too long: more than 65536 characters
+ * (DRAWBAR_TESTDATA_LINE_MAX)"): data rows, distinct test ids, columns,
+ * characters of a line (without its end), characters of a test id
+ * (DRAWBAR_TEST_ID_MAX - 1). */
+#define DRAWBAR_TESTDATA_ROWS_MAX 10000000L
+#define DRAWBAR_TESTDATA_TESTS_MAX 10000
+#define DRAWBAR_TESTDATA_FIELDS_MAX 64
+#define DRAWBAR_TESTDATA_LINE_MAX 65536
 
 /* ------------------------------------------------------------------------ */
 /* Quantities with units                                                     */
@@ -240,6 +251,22 @@ DRAWBAR_API int drawbar_apply_set(const char *assignment, drawbar_tractor *t,
                                   drawbar_soil *front, drawbar_soil *rear,
                                   drawbar_error *err);
 
+/*
+ * Apply a list of n assignments (one command line's --set options) as a
+ * tractor file gives its keys: two that set one value are an error naming
+ * both, as the file reader rejects a key given twice or a key with its
+ * alias ("--set K_M=0.6 --set front_axle_share=0.3", "K_M" twice, "l1" with
+ * "K_M", "c" with "front.c"; see drawbar_tractor_param_primary); primary
+ * and alias keys are applied first and derived keys (K_W, tau_d, l1, l2)
+ * after, in list order within each group, so "K_W=1 r_r=0.8" gives
+ * r_f = 0.8 m whatever their order.  The overrides apply over the loaded
+ * files' values (a --set of front_axle_share replaces the file's K_M).
+ * Nothing changes on failure.
+ */
+DRAWBAR_API int drawbar_apply_sets(const char *const *assignments, size_t n,
+                                   drawbar_tractor *t, drawbar_soil *front,
+                                   drawbar_soil *rear, drawbar_error *err);
+
 /* ------------------------------------------------------------------------ */
 /* Engine files and implement files                                          */
 /* ------------------------------------------------------------------------ */
@@ -309,7 +336,9 @@ enum drawbar_data_col {
 
 typedef struct {
     int line;                       /* line in the file (the header is 1) */
-    char test[DRAWBAR_TEST_ID_MAX]; /* test id, "" without a test column  */
+    int test;                       /* index of the row's test id in the
+                                       tests of drawbar_testdata, -1
+                                       without a test column              */
     double v[DRAWBAR_NCOLS];        /* values; NaN where absent or empty  */
 } drawbar_data_row;
 

@@ -3,6 +3,7 @@
  * soils (see drawbar_io.h).  Errors name the file "--set".
  */
 #include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "io_keys.h"
@@ -186,4 +187,102 @@ int drawbar_apply_set(const char *assignment, drawbar_tractor *t,
     if (!p)
         return unknown_key(key, err);
     return set_tractor_key(key, p, value, t, err);
+}
+
+/* What one assignment sets, for conflicts between the assignments of one
+ * list: the primary parameter (NULL when the key is unknown: then applying
+ * reports it), and on which objects (1 tractor or drive, 2 front soil, 4
+ * rear soil). */
+typedef struct {
+    char key[64];
+    const char *primary;
+    unsigned objects;
+    int derived;
+} set_target;
+
+static void target_of(const char *assignment, set_target *t)
+{
+    memset(t, 0, sizeof *t);
+    const char *eq = assignment ? strchr(assignment, '=') : NULL;
+    if (!eq)
+        return;
+    trim_copy(assignment, (size_t)(eq - assignment), t->key, sizeof t->key);
+    if (!strcmp(t->key, "drive")) {
+        t->primary = "drive";
+        t->objects = 1u;
+        return;
+    }
+    size_t nt, ns;
+    const drawbar_param *tp = drawbar_tractor_params(&nt);
+    const drawbar_param *sp = drawbar_soil_params(&ns);
+    const char *skey = t->key;
+    unsigned axles = 6u;
+    if (!strncmp(t->key, "front.", 6)) {
+        skey = t->key + 6;
+        axles = 2u;
+    } else if (!strncmp(t->key, "rear.", 5)) {
+        skey = t->key + 5;
+        axles = 4u;
+    }
+    const drawbar_param *p = dbi_find_param(sp, ns, skey);
+    if (axles != 6u || (p && !dbi_find_param(tp, nt, t->key))) {
+        t->primary = p ? p->name : NULL;
+        t->objects = axles;
+        return;
+    }
+    p = dbi_find_param(tp, nt, t->key);
+    t->primary = p ? drawbar_tractor_param_primary(p->name) : NULL;
+    t->objects = 1u;
+    t->derived = p && p->kind == DRAWBAR_PARAM_DERIVED;
+}
+
+/* The first pair of assignments that set one value: an error naming both. */
+static int check_conflicts(const char *const *list, const set_target *tg,
+                           size_t n, drawbar_error *err)
+{
+    for (size_t i = 1; i < n; i++)
+        for (size_t j = 0; j < i; j++) {
+            if (!tg[i].primary || !tg[j].primary
+                || strcmp(tg[i].primary, tg[j].primary)
+                || !(tg[i].objects & tg[j].objects))
+                continue;
+            return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, tg[i].key,
+                                 list[i], "conflicts with '%.80s' given "
+                                 "before: both set %s%s (give only one)",
+                                 list[j], tg[i].objects == 1u ? "" :
+                                 "the soil's ", tg[i].primary);
+        }
+    return DRAWBAR_OK;
+}
+
+int drawbar_apply_sets(const char *const *assignments, size_t n,
+                       drawbar_tractor *t, drawbar_soil *front,
+                       drawbar_soil *rear, drawbar_error *err)
+{
+    if (n == 0)
+        return DRAWBAR_OK;
+    if (!assignments || !t || !front || !rear)
+        return dbi_error_set(err, DRAWBAR_EINVAL, SET, 0, NULL, NULL,
+                             "missing KEY=VALUE");
+    set_target *tg = malloc(n * sizeof *tg);
+    if (!tg)
+        return dbi_error_set(err, DRAWBAR_ENOMEM, SET, 0, NULL, NULL,
+                             "out of memory");
+    for (size_t i = 0; i < n; i++)
+        target_of(assignments[i], &tg[i]);
+    int st = check_conflicts(assignments, tg, n, err);
+    drawbar_tractor t2 = *t;
+    drawbar_soil f2 = *front, r2 = *rear;
+    /* primaries and aliases first, derived keys after (as in a file) */
+    for (int pass = 0; pass < 2 && st == DRAWBAR_OK; pass++)
+        for (size_t i = 0; i < n && st == DRAWBAR_OK; i++)
+            if (tg[i].derived == pass)
+                st = drawbar_apply_set(assignments[i], &t2, &f2, &r2, err);
+    free(tg);
+    if (st != DRAWBAR_OK)
+        return st;
+    *t = t2;
+    *front = f2;
+    *rear = r2;
+    return DRAWBAR_OK;
 }

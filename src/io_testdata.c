@@ -1,9 +1,12 @@
 /*
  * io_testdata.c -- the CSV reader of test data (drawbar calibrate /
- * validate; see drawbar_io.h).  libcsv parses each line (strict mode: a stray quote is an
- * error); this file checks names, counts, numbers and ranges and keeps the
- * line number of every row for the messages.
+ * validate; see drawbar_io.h).  The input is read one line at a time
+ * (memory: the rows and one line); libcsv parses each line (strict mode: a
+ * stray quote is an error); this file checks names, counts, numbers, ranges
+ * and the DRAWBAR_TESTDATA_* limits and keeps the line number of every row
+ * for the messages.  A test id is stored once, the rows hold its index.
  */
+#define _POSIX_C_SOURCE 200809L /* getline() */
 #include "io_internal.h"
 
 #include <ctype.h>
@@ -32,7 +35,7 @@ const char *drawbar_data_col_name(int c)
     return c >= 0 && c < DRAWBAR_NCOLS ? col_names[c] : NULL;
 }
 
-#define MAX_FIELDS 64
+#define MAX_FIELDS DRAWBAR_TESTDATA_FIELDS_MAX
 #define MAX_FILE ((size_t)DRAWBAR_IO_CSV_MAX)
 
 /* Fields of the line being parsed. */
@@ -247,6 +250,30 @@ static int header(drawbar_testdata *d, line_fields *lf, int *map, int *test_col,
     return 0;
 }
 
+/* The index of test id text in d->tests, added when new (the rows hold
+ * the index: an id is stored once).  Rows of one test usually follow each
+ * other, so the last id is tried first. */
+static int test_id(drawbar_testdata *d, const char *text, int line, char *err,
+                   size_t len)
+{
+    if (d->ntests > 0 && strcmp(d->tests[d->ntests - 1], text) == 0)
+        return d->ntests - 1;
+    int k = drawbar_testdata_test_index(d, text);
+    if (k >= 0)
+        return k;
+    if (d->ntests >= DRAWBAR_TESTDATA_TESTS_MAX)
+        return errf(err, len, "%s:%d: column test: test limit reached: at "
+                    "most %d distinct test ids (DRAWBAR_TESTDATA_TESTS_MAX)",
+                    d->path, line, DRAWBAR_TESTDATA_TESTS_MAX);
+    char(*t)[DRAWBAR_TEST_ID_MAX] =
+        realloc(d->tests, (size_t)(d->ntests + 1) * sizeof *t);
+    if (!t)
+        return errf(err, len, "out of memory");
+    d->tests = t;
+    strcpy(d->tests[d->ntests], text);
+    return d->ntests++;
+}
+
 static int data_row(drawbar_testdata *d, line_fields *lf, const int *map,
                     int ncols, int line, char *err, size_t len)
 {
@@ -257,6 +284,7 @@ static int data_row(drawbar_testdata *d, line_fields *lf, const int *map,
     drawbar_data_row *r = &d->rows[d->n];
     memset(r, 0, sizeof *r);
     r->line = line;
+    r->test = -1;
     for (int c = 0; c < DRAWBAR_NCOLS; c++)
         r->v[c] = NAN;
     for (int i = 0; i < ncols; i++) {
@@ -274,7 +302,8 @@ static int data_row(drawbar_testdata *d, line_fields *lf, const int *map,
                     return errf(err, len, "%s:%d: column test: '%s': a test id "
                                 "may hold letters, digits, '-', '_' and '.'",
                                 p, line, text);
-            strcpy(r->test, text);
+            if ((r->test = test_id(d, text, line, err, len)) < 0)
+                return -1;
             continue;
         }
         int c = map[i];
@@ -305,152 +334,176 @@ static int data_row(drawbar_testdata *d, line_fields *lf, const int *map,
                         why);
         r->v[c] = x;
     }
-    if (d->has_test) {
-        if (drawbar_testdata_test_index(d, r->test) < 0) {
-            char(*t)[DRAWBAR_TEST_ID_MAX] =
-                realloc(d->tests, (size_t)(d->ntests + 1) * sizeof *t);
-            if (!t)
-                return errf(err, len, "out of memory");
-            d->tests = t;
-            strcpy(d->tests[d->ntests++], r->test);
-        }
-    }
     d->n++;
     return 0;
 }
 
-/* The file into a malloc'ed, NUL-terminated buffer. */
-static int slurp(const char *path, char **out, size_t *len, char *err,
-                 size_t errlen)
+/* The state of one read: the parser, the header's column map, the line
+ * being parsed.  Lines are handed over one at a time (read_line), so the
+ * memory is the rows and one line, never the whole file. */
+typedef struct {
+    drawbar_testdata *d;
+    struct csv_parser parser;
+    line_fields lf;
+    int map[MAX_FIELDS], ncols, have_header, line;
+    size_t cap; /* rows allocated */
+} reader;
+
+static int reader_start(reader *R, const char *path, int kind,
+                        drawbar_testdata *d, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return errf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-    /* read the whole file, growing the buffer as it comes (a pipe or a
-     * special file has no size to ask for), up to MAX_FILE */
-    size_t cap = 1u << 16, n = 0;
-    char *buf = malloc(cap + 1);
-    int rerr = 0, toobig = 0;
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (ferror(f)) {
-            rerr = 1;
-            break;
-        }
-        if (n < cap)
-            break; /* end of file */
-        if (cap > MAX_FILE) {
-            toobig = 1;
-            break;
-        }
-        char *nb = realloc(buf, 2 * cap + 1);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
-    fclose(f);
-    if (!buf)
+    memset(R, 0, sizeof *R);
+    memset(d, 0, sizeof *d);
+    R->d = d;
+    d->kind = kind;
+    snprintf(d->path, sizeof d->path, "%s", path);
+    if (csv_init(&R->parser, CSV_STRICT | CSV_STRICT_FINI | CSV_APPEND_NULL) != 0)
         return errf(err, errlen, "out of memory");
-    if (rerr) {
-        free(buf);
-        return errf(err, errlen, "%s: read error", path);
-    }
-    if (toobig || n > MAX_FILE) {
-        free(buf);
-        return errf(err, errlen, "%s: larger than %u MB", path,
-                    (unsigned)(MAX_FILE >> 20));
-    }
-    buf[n] = '\0';
-    *out = buf;
-    *len = n;
     return 0;
 }
 
-/* Parse buf (n bytes, NUL-terminated, modified in place). */
-static int read_text(char *buf, size_t n, const char *path, int kind,
-                     drawbar_testdata *d, char *err, size_t errlen)
+/* Room for one more row: the array doubles (memory ~ the rows read). */
+static int grow_rows(reader *R, char *err, size_t errlen)
 {
-    memset(d, 0, sizeof *d);
-    d->kind = kind;
-    snprintf(d->path, sizeof d->path, "%s", path);
-    if (memchr(buf, '\0', n))
+    drawbar_testdata *d = R->d;
+    if (d->n < R->cap)
+        return 0;
+    if (d->n >= DRAWBAR_TESTDATA_ROWS_MAX)
+        return errf(err, errlen, "%s:%d: row limit reached: at most %ld data "
+                    "rows (DRAWBAR_TESTDATA_ROWS_MAX)", d->path, R->line,
+                    (long)DRAWBAR_TESTDATA_ROWS_MAX);
+    size_t cap = R->cap ? 2 * R->cap : 256;
+    drawbar_data_row *r = realloc(d->rows, cap * sizeof *r);
+    if (!r)
+        return errf(err, errlen, "out of memory");
+    d->rows = r;
+    R->cap = cap;
+    return 0;
+}
+
+/* One line (l bytes at s, no line end; s[l] may be overwritten). */
+static int read_line(reader *R, char *s, size_t l, char *err, size_t errlen)
+{
+    drawbar_testdata *d = R->d;
+    R->line++;
+    if (l > 0 && s[l - 1] == '\r')
+        l--;
+    if (l > DRAWBAR_TESTDATA_LINE_MAX)
+        return errf(err, errlen, "%s:%d: line too long: more than %d "
+                    "characters (DRAWBAR_TESTDATA_LINE_MAX)", d->path, R->line,
+                    DRAWBAR_TESTDATA_LINE_MAX);
+    if (memchr(s, '\0', l))
         return errf(err, errlen, "%s: holds a NUL byte: not a text CSV file",
-                    path);
-    size_t lines = 1;
-    for (size_t i = 0; i < n; i++)
-        lines += buf[i] == '\n';
-    d->rows = calloc(lines, sizeof *d->rows);
-    if (!d->rows) {
+                    d->path);
+    s[l] = '\0';
+    const char *t = s;
+    while (*t && isspace((unsigned char)*t))
+        t++;
+    if (*t == '\0' || *t == '#')
+        return 0;
+    fields_clear(&R->lf);
+    if (csv_parse(&R->parser, s, l, on_field, on_record, &R->lf) != l
+        || csv_fini(&R->parser, on_field, on_record, &R->lf) != 0)
+        return errf(err, errlen, "%s:%d: bad CSV: %s (a quoted field must be "
+                    "closed on the same line)", d->path, R->line,
+                    csv_strerror(csv_error(&R->parser)));
+    if (R->lf.nomem)
         return errf(err, errlen, "out of memory");
+    if (R->lf.too_many)
+        return errf(err, errlen, "%s:%d: more than %d fields (DRAWBAR_TESTDATA_FIELDS_MAX)",
+                    d->path, R->line, MAX_FIELDS);
+    if (!R->have_header) {
+        int test_col;
+        R->ncols = R->lf.nfields;
+        R->have_header = 1;
+        return header(d, &R->lf, R->map, &test_col, R->line, err, errlen);
     }
-    struct csv_parser parser;
-    if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI | CSV_APPEND_NULL) != 0) {
-        drawbar_testdata_free(d);
-        return errf(err, errlen, "out of memory");
-    }
-    int map[MAX_FIELDS], ncols = 0, test_col = -1, have_header = 0, rc = 0;
-    line_fields lf;
-    memset(&lf, 0, sizeof lf);
-    char *s = buf;
-    int line = 0;
-    while (rc == 0 && *s) {
-        char *nl = strchr(s, '\n');
-        size_t l = nl ? (size_t)(nl - s) : strlen(s);
-        line++;
-        char *next = nl ? nl + 1 : s + l;
-        if (l > 0 && s[l - 1] == '\r')
-            l--;
-        s[l] = '\0';
-        char *t = s;
-        while (*t && isspace((unsigned char)*t))
-            t++;
-        if (*t == '\0' || *t == '#') {
-            s = next;
-            continue;
-        }
-        fields_clear(&lf);
-        if (csv_parse(&parser, s, l, on_field, on_record, &lf) != l
-            || csv_fini(&parser, on_field, on_record, &lf) != 0) {
-            rc = errf(err, errlen, "%s:%d: bad CSV: %s (a quoted field must be "
-                      "closed on the same line)", path, line,
-                      csv_strerror(csv_error(&parser)));
-            break;
-        }
-        if (lf.nomem) {
-            rc = errf(err, errlen, "out of memory");
-            break;
-        }
-        if (lf.too_many) {
-            rc = errf(err, errlen, "%s:%d: more than %d fields", path, line,
-                      MAX_FIELDS);
-            break;
-        }
-        if (!have_header) {
-            ncols = lf.nfields;
-            rc = header(d, &lf, map, &test_col, line, err, errlen);
-            have_header = 1;
-        } else {
-            rc = data_row(d, &lf, map, ncols, line, err, errlen);
-        }
-        s = next;
-    }
-    (void)test_col;
-    fields_clear(&lf);
-    csv_free(&parser);
-    if (rc == 0 && !have_header)
+    if (grow_rows(R, err, errlen) != 0)
+        return -1;
+    return data_row(d, &R->lf, R->map, R->ncols, R->line, err, errlen);
+}
+
+/* The end of a read: the final checks; on failure *d is released. */
+static int reader_finish(reader *R, int rc, char *err, size_t errlen)
+{
+    drawbar_testdata *d = R->d;
+    fields_clear(&R->lf);
+    csv_free(&R->parser);
+    if (rc == 0 && !R->have_header)
         rc = errf(err, errlen, "%s: empty file: need a header row such as %s",
-                  path, kind == DRAWBAR_DATA_TRACTOR ? "F_DP,eta_T" : "W,s,H,M,z");
+                  d->path, d->kind == DRAWBAR_DATA_TRACTOR ? "F_DP,eta_T"
+                                                           : "W,s,H,M,z");
     if (rc == 0 && d->n == 0)
-        rc = errf(err, errlen, "%s: no data rows after the header", path);
+        rc = errf(err, errlen, "%s: no data rows after the header", d->path);
     if (rc != 0) {
         drawbar_testdata_free(d);
         return -1;
     }
+    if (d->n < R->cap) { /* give back the unused part of the last doubling */
+        drawbar_data_row *r = realloc(d->rows, d->n * sizeof *r);
+        if (r)
+            d->rows = r;
+    }
     return 0;
+}
+
+/* The lines of buf (len bytes), each copied into one reused line buffer. */
+static int read_buffer_lines(reader *R, const char *buf, size_t len,
+                             char *err, size_t errlen)
+{
+    char *line = NULL;
+    size_t cap = 0, pos = 0;
+    int rc = 0;
+    while (rc == 0 && pos < len) {
+        const char *nl = memchr(buf + pos, '\n', len - pos);
+        size_t l = nl ? (size_t)(nl - (buf + pos)) : len - pos;
+        size_t keep = l > DRAWBAR_TESTDATA_LINE_MAX + 1
+                          ? DRAWBAR_TESTDATA_LINE_MAX + 2 : l;
+        if (keep + 1 > cap) {
+            char *nb = realloc(line, keep + 1);
+            if (!nb) {
+                rc = errf(err, errlen, "out of memory");
+                break;
+            }
+            line = nb;
+            cap = keep + 1;
+        }
+        memcpy(line, buf + pos, keep);
+        rc = read_line(R, line, keep, err, errlen);
+        pos += l + (nl != NULL);
+    }
+    free(line);
+    return rc;
+}
+
+/* The lines of f, read one at a time (getline: the buffer grows to the
+ * longest line, which read_line bounds). */
+static int read_file_lines(reader *R, FILE *f, char *err, size_t errlen)
+{
+    char *line = NULL;
+    size_t cap = 0, total = 0;
+    ssize_t got;
+    int rc = 0;
+    while (rc == 0 && (got = getline(&line, &cap, f)) >= 0) {
+        total += (size_t)got;
+        if (total > (size_t)DRAWBAR_IO_CSV_MAX) {
+            rc = errf(err, errlen, "%s: file too large: more than %ld MB "
+                      "(DRAWBAR_IO_CSV_MAX)", R->d->path,
+                      (long)(DRAWBAR_IO_CSV_MAX >> 20));
+            break;
+        }
+        size_t l = (size_t)got;
+        if (l > 0 && line[l - 1] == '\n')
+            l--;
+        rc = read_line(R, line, l, err, errlen);
+    }
+    if (rc == 0 && ferror(f))
+        rc = errf(err, errlen, "%s: read error: %s", R->d->path,
+                  strerror(errno));
+    if (rc == 0 && !line && !feof(f))
+        rc = errf(err, errlen, "out of memory");
+    free(line);
+    return rc;
 }
 
 /* The message "PATH:LINE: column KEY: what" into err, with its parts. */
@@ -513,16 +566,17 @@ int drawbar_testdata_read_buffer(const char *buf, size_t len, const char *name,
                              "no test data to fill");
     if (len > MAX_FILE)
         return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
-                             "larger than %u MB", (unsigned)(MAX_FILE >> 20));
-    char *copy = malloc(len + 1);
-    if (!copy)
-        return dbi_error_set(err, DRAWBAR_ENOMEM, name, 0, NULL, NULL,
-                             "out of memory");
-    if (len)
-        memcpy(copy, buf, len);
-    copy[len] = '\0';
-    int rc = read_text(copy, len, name, kind, d, msg, sizeof msg);
-    free(copy);
+                             "file too large: more than %ld MB "
+                             "(DRAWBAR_IO_CSV_MAX)",
+                             (long)(DRAWBAR_IO_CSV_MAX >> 20));
+    if (len && !buf)
+        return dbi_error_set(err, DRAWBAR_EINVAL, name, 0, NULL, NULL,
+                             "no buffer");
+    reader R;
+    int rc = reader_start(&R, name, kind, d, msg, sizeof msg);
+    if (rc == 0)
+        rc = reader_finish(&R, read_buffer_lines(&R, buf, len, msg, sizeof msg),
+                           msg, sizeof msg);
     return rc == 0 ? DRAWBAR_OK : fill_error(err, name, msg);
 }
 
@@ -530,16 +584,21 @@ int drawbar_testdata_read_path(const char *path, int kind, drawbar_testdata *d,
                                drawbar_error *err)
 {
     char msg[1024];
-    char *buf = NULL;
-    size_t n = 0;
     if (!path || !d)
         return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
                              "no test data file");
     memset(d, 0, sizeof *d);
-    if (slurp(path, &buf, &n, msg, sizeof msg) != 0)
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(msg, sizeof msg, "%s: cannot open: %s", path, strerror(errno));
         return fill_error(err, path, msg);
-    int rc = read_text(buf, n, path, kind, d, msg, sizeof msg);
-    free(buf);
+    }
+    reader R;
+    int rc = reader_start(&R, path, kind, d, msg, sizeof msg);
+    if (rc == 0)
+        rc = reader_finish(&R, read_file_lines(&R, f, msg, sizeof msg), msg,
+                           sizeof msg);
+    fclose(f);
     return rc == 0 ? DRAWBAR_OK : fill_error(err, path, msg);
 }
 

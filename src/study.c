@@ -97,9 +97,15 @@ static int study_param_check(const drawbar_study_spec *spec, int k,
     if (!p)
         return dbi_error_set(err, DRAWBAR_EUNKNOWN, NULL, 0, name, name,
                              "not a tractor parameter");
-    for (int j = 0; j < k; j++)
-        if (strcmp(spec->params[j].name, name) == 0)
+    for (int j = 0; j < k; j++) {
+        const char *other = spec->params[j].name;
+        if (strcmp(other, name) == 0)
             return ES(name, "varied twice");
+        const char *prim = drawbar_tractor_param_primary(name);
+        if (prim && strcmp(drawbar_tractor_param_primary(other), prim) == 0)
+            return ES(name, "varied together with %s: both set %s (vary "
+                      "only one of them)", other, prim);
+    }
     if (sp->levels < 2 || sp->levels > DRAWBAR_STUDY_MAX_LEVELS)
         return EV(name, sp->levels, "the number of levels must be 2 to %d (%d given)",
                   DRAWBAR_STUDY_MAX_LEVELS, sp->levels);

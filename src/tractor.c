@@ -182,6 +182,20 @@ int drawbar_tractor_set(drawbar_tractor *t, const char *name, double value)
     }
 }
 
+const char *drawbar_tractor_param_primary(const char *name)
+{
+    size_t i;
+    if (!dbi_param_lookup(&tractor_table, name, &i))
+        return NULL;
+    switch (i) {
+    case P_MASS: return tractor_params[P_W].name;
+    case P_SHARE: case P_L1: case P_L2: return tractor_params[P_K_M].name;
+    case P_LEAD: case P_TAU_D: return tractor_params[P_L].name;
+    case P_K_W: return tractor_params[P_R_F].name;
+    default: return tractor_params[i].name;
+    }
+}
+
 int drawbar_tractor_get(const drawbar_tractor *t, const char *name, double *value)
 {
     size_t i;
