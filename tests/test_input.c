@@ -818,10 +818,51 @@ static void test_apply_set(void **state)
     SET_FAILS("h=", "--set: h: empty value");
 }
 
+/* A list of overrides conflicts as a tractor file does: a key given twice,
+ * a key with its alias or a derived key that sets it; derived keys apply
+ * after the rest whatever their place in the list. */
+static void test_apply_sets(void **state)
+{
+    (void)state;
+    drawbar_tractor t, t0;
+    drawbar_soil f, r;
+    drawbar_error err = DRAWBAR_ERROR_INIT;
+    drawbar_tractor_preset_get("standard", &t);
+    drawbar_soil_preset_get("lete-sand", &f);
+    drawbar_soil_preset_get("lete-sand", &r);
+    t0 = t;
+    assert_string_equal(drawbar_tractor_param_primary("front_axle_share"), "K_M");
+    assert_string_equal(drawbar_tractor_param_primary("l2"), "K_M");
+    assert_string_equal(drawbar_tractor_param_primary("tau_d"), "L");
+    assert_string_equal(drawbar_tractor_param_primary("K_W"), "r_f");
+    assert_string_equal(drawbar_tractor_param_primary("mass"), "W");
+    assert_string_equal(drawbar_tractor_param_primary("h"), "h");
+    assert_null(drawbar_tractor_param_primary("wheelbase"));
+    const char *pairs[][2] = {{"K_M=0.6", "front_axle_share=0.3"},
+                              {"h=0.5", "h=0.6"},
+                              {"l1=1m", "K_M=0.6"},
+                              {"lead=0.05", "tau_d=1.1"},
+                              {"W=80kN", "mass=8t"},
+                              {"c=1kPa", "front.c=2kPa"}};
+    for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
+        assert_int_equal(drawbar_apply_sets(pairs[i], 2, &t, &f, &r, &err),
+                         DRAWBAR_EINVAL);
+        if (!strstr(err.message, "conflicts with") || !strstr(err.message, pairs[i][0]))
+            fail_msg("%s %s: '%s'", pairs[i][0], pairs[i][1], err.message);
+        assert_memory_equal(&t, &t0, sizeof t);
+    }
+    const char *ok[] = {"front.c=1kPa", "rear.c=2kPa", "K_W=1", "r_r=0.8m"};
+    assert_int_equal(drawbar_apply_sets(ok, 4, &t, &f, &r, &err), DRAWBAR_OK);
+    assert_true(f.c == 1000.0 && r.c == 2000.0);
+    assert_true(t.r_r == 0.8 && t.r_f == 0.8); /* K_W applied after r_r */
+    assert_int_equal(drawbar_apply_sets(NULL, 0, &t, &f, &r, &err), DRAWBAR_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_param_tables),
+        cmocka_unit_test(test_apply_sets),
         cmocka_unit_test(test_soil_set_get_check),
         cmocka_unit_test(test_soil_presets),
         cmocka_unit_test(test_tractor_set_get),

@@ -80,6 +80,7 @@ static void test_good_tractor_file(void **state)
     assert_true(isnan(d.rows[1].v[DRAWBAR_COL_S_R])); /* empty: not measured */
     assert_true(isnan(d.rows[0].v[DRAWBAR_COL_S_F])); /* no column */
     assert_false(d.has_test);
+    assert_int_equal(d.rows[0].test, -1); /* no test column */
     drawbar_testdata_free(&d);
 }
 
@@ -100,6 +101,10 @@ static void test_raw_channels_and_tests(void **state)
     assert_int_equal(drawbar_testdata_test_index(&d, "B"), 1);
     assert_int_equal(drawbar_testdata_test_index(&d, "C"), -1);
     assert_true(d.rows[2].v[DRAWBAR_COL_M_E] == 400.0);
+    /* the rows hold the index of their test id, stored once */
+    assert_int_equal(d.rows[0].test, 0);
+    assert_int_equal(d.rows[1].test, 1);
+    assert_int_equal(d.rows[2].test, 0);
     drawbar_testdata_free(&d);
 }
 
