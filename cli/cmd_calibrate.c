@@ -102,9 +102,11 @@ typedef struct {
 typedef int (*name_fn)(void *user, const char *name);
 static int split_list(const char *list, name_fn f, void *user)
 {
-    char buf[512];
-    if (strlen(list) >= sizeof buf)
+    char *buf = malloc(strlen(list) + 1); /* any length: no silent cap */
+    if (!buf) {
+        cli_error_msg("out of memory");
         return -1;
+    }
     strcpy(buf, list);
     char *save = NULL;
     int n = 0;
@@ -114,10 +116,13 @@ static int split_list(const char *list, name_fn f, void *user)
         size_t l = strlen(t);
         while (l > 0 && t[l - 1] == ' ')
             t[--l] = '\0';
-        if (f(user, t) != 0)
-            return -1;
+        if (f(user, t) != 0) {
+            n = -1;
+            break;
+        }
         n++;
     }
+    free(buf);
     return n;
 }
 
@@ -384,7 +389,8 @@ static int load_tractors(run *R, cli_args *a)
         if (!R->tractor_names[t]) {
             int line = 0;
             for (size_t i = 0; i < R->d.n; i++)
-                if (strcmp(R->d.rows[i].test, R->ids[t]) == 0) {
+                if (R->d.rows[i].test >= 0
+                    && strcmp(R->d.tests[R->d.rows[i].test], R->ids[t]) == 0) {
                     line = R->d.rows[i].line;
                     break;
                 }
@@ -416,9 +422,9 @@ static int build_obs(run *R)
         const drawbar_data_row *row = &R->d.rows[i];
         drawbar_calib_obs *ob = &R->obs[i];
         int t = 0;
-        if (R->d.has_test)
+        if (R->d.has_test && row->test >= 0)
             for (int k = 0; k < R->ntests; k++)
-                if (strcmp(R->ids[k], row->test) == 0)
+                if (strcmp(R->ids[k], R->d.tests[row->test]) == 0)
                     t = k;
         ob->test = t;
         for (int ch = 0; ch < NCH; ch++)
@@ -543,21 +549,21 @@ static int apply_sets(run *R)
     const options *o = &R->o;
     drawbar_error e;
     memset(&e, 0, sizeof e);
-    for (int i = 0; i < o->nsets; i++) {
-        drawbar_soil scratch = R->soil;
-        drawbar_tractor st;
-        (void)drawbar_tractor_preset_get("standard", &st);
-        for (int t = 0; R->kind == DRAWBAR_CALIB_TRACTOR && t < R->ntests; t++) {
-            drawbar_soil s1 = R->soil, s2 = R->soil;
-            if (drawbar_apply_set(o->sets[i], &R->tractors[t], &s1, &s2, &e) != DRAWBAR_OK) {
-                print_cli_error(&e);
-                return CLI_EXIT_USAGE;
-            }
-        }
-        if (drawbar_apply_set(o->sets[i], &st, &R->soil, &scratch, &e) != DRAWBAR_OK) {
+    size_t ns = (size_t)o->nsets;
+    for (int t = 0; R->kind == DRAWBAR_CALIB_TRACTOR && t < R->ntests; t++) {
+        drawbar_soil s1 = R->soil, s2 = R->soil;
+        if (drawbar_apply_sets(o->sets, ns, &R->tractors[t], &s1, &s2, &e)
+            != DRAWBAR_OK) {
             print_cli_error(&e);
             return CLI_EXIT_USAGE;
         }
+    }
+    drawbar_soil scratch = R->soil;
+    drawbar_tractor st;
+    (void)drawbar_tractor_preset_get("standard", &st);
+    if (drawbar_apply_sets(o->sets, ns, &st, &R->soil, &scratch, &e) != DRAWBAR_OK) {
+        print_cli_error(&e);
+        return CLI_EXIT_USAGE;
     }
     drawbar_error cerr_;
     if (drawbar_soil_check(&R->soil, &cerr_) != DRAWBAR_OK) {

@@ -120,8 +120,14 @@ static int load_show_input(show_run *R)
         (void)drawbar_soil_preset_get("lete-sand", &R->soil);
     else
         (void)drawbar_tractor_preset_get("standard", &tf->tractor);
-    drawbar_tractor t0 = tf->tractor;
-    drawbar_soil s0 = R->soil, rear;
+    drawbar_tractor t0 = tf->tractor, all_t = tf->tractor;
+    drawbar_soil s0 = R->soil, all_f = R->soil, all_r = R->soil, rear;
+    /* the whole list first: conflicts, and derived keys after the rest */
+    if (drawbar_apply_sets(R->sets, (size_t)R->nsets,
+                           &all_t, &all_f, &all_r, &err) != DRAWBAR_OK) {
+        cli_error_msg("%s", err.message);
+        return CLI_EXIT_USAGE;
+    }
     for (int i = 0; i < R->nsets; i++) {
         drawbar_soil before = R->soil;
         rear = R->soil;
@@ -138,6 +144,8 @@ static int load_show_input(show_run *R)
             return cli_usage_error(&R->a, "--set %s: not a %s parameter",
                                    R->sets[i], R->what);
     }
+    tf->tractor = all_t; /* the values of the whole list (derived keys last) */
+    R->soil = all_f;
     if (R->is_tractor ? drawbar_tractor_check(&tf->tractor, &err)
                       : drawbar_soil_check(&R->soil, &err)) {
         cli_error_msg("%s %s: %s", R->what, R->name, err.message);
