@@ -371,23 +371,6 @@ void *cli_alloc_run(size_t size)
     return p;
 }
 
-int cli_format_option(cli_args *a, const char *text, unsigned allowed,
-                      int *format)
-{
-    if (cli_parse_format(text, allowed, format) == 0)
-        return -1;
-    return cli_usage_error(a, "--format: '%s' is not one of text, csv%s", text,
-                           allowed & 4u ? ", json" : "");
-}
-
-int cli_plot_option(cli_args *a, const char *plot_arg)
-{
-    if (plot_arg && !cli_plot_device(plot_arg))
-        return cli_usage_error(a, "--plot: '%s': the file name must end in "
-                               ".svg, .png or .pdf", plot_arg);
-    return -1;
-}
-
 int cli_quantity_option(cli_args *a, const char *name, const char *text,
                         const char *dimension, double *value)
 {

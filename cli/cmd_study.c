@@ -776,12 +776,9 @@ static int figure_path(study *S, const char *base, char *name, size_t nlen,
                        char *path, size_t plen, char *perr, size_t errlen)
 {
     drawbar_error e = DRAWBAR_ERROR_INIT;
-    size_t nb = strlen(base), ne = strlen(S->ext);
-    if (nb + ne + 2 > nlen)
+    int k = snprintf(name, nlen, "%s.%s", base, S->ext);
+    if (k < 0 || (size_t)k >= nlen)
         return -1; /* cannot happen: the names are short */
-    memcpy(name, base, nb);
-    name[nb] = '.';
-    memcpy(name + nb + 1, S->ext, ne + 1);
     if (drawbar_outset_path(S->od.set, name, path, plen, &e) != DRAWBAR_OK) {
         size_t n = strlen(e.message);
         if (n >= errlen)

@@ -89,7 +89,7 @@ static int parse_slips(cli_args *a, const char *text, double **slips,
         return -1;
     long n;
     strcpy(a->name, "--slip COUNT");
-    if (cli_args_int(a, c2 + 1, 1, 100000, &n) != 0)
+    if (cli_args_int(a, c2 + 1, 1, 100000, &n) != 0 || n < 1)
         return -1;
     *slips = malloc((size_t)n * sizeof **slips);
     if (!*slips) {

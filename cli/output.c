@@ -2,6 +2,7 @@
  * output.c -- text, CSV and JSON output of drawbar results (see output.h).
  */
 #include "output.h"
+#include "commands.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -485,4 +486,13 @@ void cli_curve_summary(FILE *f, const drawbar_curve_info *info, size_t npoints,
     else
         fputs(": the front axle slips while the rear skids, power"
               " circulates\n", f);
+}
+
+int cli_format_option(cli_args *a, const char *text, unsigned allowed,
+                      int *format)
+{
+    if (cli_parse_format(text, allowed, format) == 0)
+        return -1;
+    return cli_usage_error(a, "--format: '%s' is not one of text, csv%s", text,
+                           allowed & 4u ? ", json" : "");
 }

@@ -10,6 +10,7 @@
  * single-threaded (PLplot itself has global state).
  */
 #include "plot.h"
+#include "commands.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -578,4 +579,12 @@ int cli_plot_curve(const char *path, const drawbar_point *pts, size_t n,
     free(y);
     free(x2);
     return cli_plot_end(&o, err, errlen);
+}
+
+int cli_plot_option(cli_args *a, const char *plot_arg)
+{
+    if (plot_arg && !cli_plot_device(plot_arg))
+        return cli_usage_error(a, "--plot: '%s': the file name must end in "
+                               ".svg, .png or .pdf", plot_arg);
+    return -1;
 }

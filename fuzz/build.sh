@@ -32,7 +32,7 @@ export FUZZ_CFLAGS="-std=c11 -g -O1 -Wall -Wextra -Werror -ffp-contract=off -fop
 libs="$(pkg-config --libs cminpack lapacke) -lcsv -lm"
 
 # The CLI files fuzz_args needs: the argument parser and what it calls.
-cli_src="args.c cmd_common.c outfile.c"
+cli_src="args.c cmd_common.c"
 srcs=("$root"/src/*.c)
 for n in $cli_src; do srcs+=("$root/cli/$n"); done
 

@@ -246,7 +246,7 @@ static int newton(sys_fn f, void *ctx, int n, double *x, const double *lo,
                   const double *hi, const int *angle, double tol, int maxit,
                   double *R, double *J, int *iters)
 {
-    double xt[NMAX], Rt[NMAX], Jt[NMAX * NMAX], A[NMAX * NMAX], dx[NMAX];
+    double xt[NMAX] = {0}, Rt[NMAX], Jt[NMAX * NMAX], A[NMAX * NMAX], dx[NMAX];
     if (f(ctx, x, R, J))
         return DRAWBAR_ENOCONV;
     double nr = maxabs(n, R);
@@ -860,7 +860,7 @@ static int solve_bracketed(sysctx *c, double F, drawbar_point *out)
     const drawbar_tractor *t = c->t;
     double tol = c->ws->opts.tol;
     int n = c->n, it = 0;
-    slip_sample hi;
+    slip_sample hi = {0}; /* filled by limit_search; zero for the analyser */
     int rc = limit_search(c, &hi, &it);
     if (rc)
         return rc;

@@ -350,6 +350,7 @@ static int key_line(const dbi_ini_doc *d, char *s, int line, int in_section,
 static int check_line(const dbi_ini_doc *d, const char *s, size_t n, int line,
                       char *buf, drawbar_error *err)
 {
+    buf[0] = '\0'; /* defined on every return */
     if (memchr(s, '\0', n))
         return dbi_error_set(err, DRAWBAR_EINVAL, d->file, line, NULL, NULL,
                              "NUL byte in the file: expected UTF-8 text (is "
@@ -373,7 +374,7 @@ static int check_line(const dbi_ini_doc *d, const char *s, size_t n, int line,
 
 int dbi_ini_parse(const dbi_ini_doc *d, int *nlines, drawbar_error *err)
 {
-    char *buf = malloc(DRAWBAR_IO_LINE_MAX + 2);
+    char *buf = calloc(1, DRAWBAR_IO_LINE_MAX + 2); /* zeroed: defined for the analyser */
     if (!buf)
         return dbi_error_set(err, DRAWBAR_ENOMEM, d->file, 0, NULL, NULL,
                              "out of memory while reading");

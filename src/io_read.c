@@ -13,8 +13,10 @@ int dbi_keys_field_line(const dbi_keys *c, const char *field)
     int i = dbi_keys_index(c, field);
     if (i >= 0 && c->line[i])
         return c->line[i];
-    for (int g = dbi_group_of(field), k = 0; g >= 0 && dbi_tractor_groups[g][k];
-         k++) {
+    int g = dbi_group_of(field);
+    if (g < 0)
+        return 0;
+    for (int k = 0; dbi_tractor_groups[g][k]; k++) {
         int j = dbi_keys_index(c, dbi_tractor_groups[g][k]);
         if (j >= 0 && c->line[j])
             return c->line[j];
