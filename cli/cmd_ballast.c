@@ -407,6 +407,17 @@ static void ballast_table(const ballast_run *R)
     }
 }
 
+/* advise_all with a solver of its own. */
+static int advise_run(ballast_run *R)
+{
+    drawbar_solver *ws = cli_solver_new(1);
+    if (!ws)
+        return CLI_EXIT_INTERNAL;
+    int status = advise_all(R, ws);
+    drawbar_solver_free(ws);
+    return status;
+}
+
 static void ballast_report(const ballast_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
@@ -452,17 +463,10 @@ int cmd_ballast(int argc, char **argv)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&R->a, argc, argv, "drawbar ballast");
     cli_setup_init(&R->setup);
-    int status = parse_ballast_args(R);
-    if (status < 0)
-        status = ballast_options(R);
-    if (status < 0)
-        status = load_ballast_inputs(R);
-    drawbar_solver *ws = NULL;
-    if (status < 0 && !(ws = cli_solver_new(1)))
-        status = CLI_EXIT_INTERNAL;
-    if (status < 0)
-        status = advise_all(R, ws);
-    drawbar_solver_free(ws);
+    int (*const steps[])(ballast_run *) = {
+        parse_ballast_args, ballast_options, load_ballast_inputs, advise_run};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0) {
         ballast_report(R);
         status = cli_finish_stdout(CLI_EXIT_OK);

@@ -177,6 +177,12 @@ static int check_setup(const cli_setup *s)
     return CLI_EXIT_OK;
 }
 
+int cli_setup_step(cli_setup *s)
+{
+    int status = cli_setup_load(s);
+    return status == CLI_EXIT_OK ? -1 : status;
+}
+
 int cli_setup_load(cli_setup *s)
 {
     drawbar_error err = DRAWBAR_ERROR_INIT;

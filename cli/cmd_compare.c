@@ -401,6 +401,22 @@ static int model_failed(compare_cmd *C, drawbar_solver *solver, int failed,
 
 /* Every model first: any failure ends the command before anything is
  * written. */
+/* The tractor and soils, the models and --pull-max.  The tractor file's
+ * wheel_model is replaced by each model in turn; loading as Wong-Reece
+ * keeps cli_setup_load's cone-index check (for the file's model) out of
+ * the way: the models are checked by select_models. */
+static int load_compare(compare_cmd *C)
+{
+    C->setup.wheel_model_arg = "wong-reece";
+    int status = cli_setup_step(&C->setup);
+    if (status < 0)
+        status = select_models(C);
+    if (status < 0)
+        status = cli_max_pull_option(&C->a, "--pull-max", C->max_arg,
+                                     C->setup.tractor.W, &C->F_max);
+    return status;
+}
+
 static int solve_models(compare_cmd *C)
 {
     drawbar_solver *solver = cli_solver_new(1);
@@ -480,22 +496,10 @@ int cmd_compare(int argc, char **argv)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&C->a, argc, argv, "drawbar compare");
     cli_setup_init(&C->setup);
-    int status = parse_compare_args(C);
-    /* The tractor file's wheel_model is replaced by each model in turn;
-     * loading as Wong-Reece keeps cli_setup_load's cone-index check (for
-     * the file's model) out of the way: the models are checked below. */
-    if (status < 0) {
-        C->setup.wheel_model_arg = "wong-reece";
-        if ((status = cli_setup_load(&C->setup)) == CLI_EXIT_OK)
-            status = select_models(C);
-    }
-    if (status < 0)
-        status = cli_max_pull_option(&C->a, "--pull-max", C->max_arg,
-                                     C->setup.tractor.W, &C->F_max);
-    if (status < 0)
-        status = solve_models(C);
-    if (status < 0)
-        status = output_compare(C);
+    int (*const steps[])(compare_cmd *) = {parse_compare_args, load_compare,
+                                           solve_models, output_compare};
+    int status = -1;
+    CLI_RUN_STEPS(status, C, steps);
     free_runs(C->runs, C->nmodels);
     free(C);
     return status;

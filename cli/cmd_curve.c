@@ -72,6 +72,16 @@ static int parse_curve_args(curve_run *R)
     return -1;
 }
 
+/* The tractor and soils, then --max-pull (a share of its weight). */
+static int load_curve_setup(curve_run *R)
+{
+    int status = cli_setup_step(&R->setup);
+    if (status < 0)
+        status = cli_max_pull_option(&R->a, "--max-pull", R->max_arg,
+                                     R->setup.tractor.W, &R->F_max);
+    return status;
+}
+
 /* The curve; at a --max-pull above the traction limit, say so. */
 static int solve_curve(curve_run *R)
 {
@@ -169,12 +179,10 @@ int cmd_curve(int argc, char **argv)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&R->a, argc, argv, "drawbar curve");
     cli_setup_init(&R->setup);
-    int status = parse_curve_args(R);
-    if (status < 0 && (status = cli_setup_load(&R->setup)) == CLI_EXIT_OK)
-        status = cli_max_pull_option(&R->a, "--max-pull", R->max_arg,
-                                     R->setup.tractor.W, &R->F_max);
-    if (status < 0)
-        status = solve_curve(R);
+    int (*const steps[])(curve_run *) = {parse_curve_args, load_curve_setup,
+                                         solve_curve};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0)
         status = write_curve(R);
     free(R->pts);

@@ -95,6 +95,11 @@ static int parse_speed(drive_run *R)
     return -1;
 }
 
+static int load_drive_setup(drive_run *R)
+{
+    return cli_setup_step(&R->setup);
+}
+
 static int solve_drives(drive_run *R)
 {
     R->pm = calloc((size_t)R->npoints, sizeof *R->pm);
@@ -239,13 +244,10 @@ int cmd_compare_drive(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar compare-drive");
     cli_setup_init(&R->setup);
-    int status = parse_drive_args(R);
-    if (status < 0)
-        status = parse_speed(R);
-    if (status < 0 && (status = cli_setup_load(&R->setup)) == CLI_EXIT_OK)
-        status = -1;
-    if (status < 0)
-        status = solve_drives(R);
+    int (*const steps[])(drive_run *) = {parse_drive_args, parse_speed,
+                                         load_drive_setup, solve_drives};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0) {
         if (R->format == CLI_FORMAT_CSV) {
             write_drive_csv(R);

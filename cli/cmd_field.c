@@ -815,17 +815,11 @@ int cmd_field(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar field");
     cli_setup_init(&R->setup);
-    int status = parse_field_args(R);
-    if (status < 0)
-        status = check_field_args(R);
-    if (status < 0)
-        status = load_field_inputs(R);
-    if (status < 0)
-        status = parse_job(R);
-    if (status < 0)
-        status = parse_throttle(R);
-    if (status < 0)
-        status = solve_field(R);
+    int (*const steps[])(field_run *) = {
+        parse_field_args, check_field_args, load_field_inputs,
+        parse_job,        parse_throttle,   solve_field};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0)
         status = cli_finish_stdout(output_field(R));
     free(R->pts);

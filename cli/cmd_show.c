@@ -208,9 +208,9 @@ int cmd_show(int argc, char **argv)
     if (!R)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&R->a, argc, argv, "drawbar show");
-    int status = parse_show_args(R);
-    if (status < 0)
-        status = load_show_input(R);
+    int (*const steps[])(show_run *) = {parse_show_args, load_show_input};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0)
         status = output_show(R);
     free(R);

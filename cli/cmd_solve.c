@@ -85,6 +85,11 @@ static int parse_job(solve_run *R)
     return pr;
 }
 
+static int load_solve_setup(solve_run *R)
+{
+    return cli_setup_step(&R->setup);
+}
+
 static int solve_point(solve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
@@ -141,13 +146,10 @@ int cmd_solve(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar solve");
     cli_setup_init(&R->setup);
-    int status = parse_solve_args(R);
-    if (status < 0 && (status = cli_setup_load(&R->setup)) == CLI_EXIT_OK)
-        status = -1;
-    if (status < 0)
-        status = parse_job(R);
-    if (status < 0)
-        status = solve_point(R);
+    int (*const steps[])(solve_run *) = {parse_solve_args, load_solve_setup,
+                                         parse_job, solve_point};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0) {
         write_point(R);
         status = cli_finish_stdout(CLI_EXIT_OK);

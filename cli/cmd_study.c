@@ -691,17 +691,11 @@ static int study_prepare(study *S, int argc, char **argv)
     cli_args_init(&S->a, argc, argv, "drawbar study");
     cli_setup_init(&S->setup);
     drawbar_study_default(&S->spec);
-    int pr = parse_study_args(S);
-    if (pr < 0)
-        pr = parse_grid(S);
-    if (pr < 0)
-        pr = parse_method(S);
-    if (pr < 0)
-        pr = find_regressors(S);
-    if (pr < 0)
-        pr = load_inputs(S);
-    if (pr < 0)
-        pr = prepare_output(S);
+    int (*const steps[])(study *) = {parse_study_args, parse_grid,
+                                     parse_method,     find_regressors,
+                                     load_inputs,      prepare_output};
+    int pr = -1;
+    CLI_RUN_STEPS(pr, S, steps);
     return pr;
 }
 

@@ -244,15 +244,11 @@ int cmd_wheel(int argc, char **argv)
     R->soil_arg = "lete-sand";
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar wheel");
-    int status = parse_wheel_args(R);
-    if (status < 0)
-        status = parse_rig(R);
-    if (status < 0)
-        status = load_rig_soil(R);
-    if (status < 0)
-        status = slips_option(R);
-    if (status < 0)
-        status = solve_wheel(R);
+    int (*const steps[])(wheel_run *) = {parse_wheel_args, parse_rig,
+                                         load_rig_soil, slips_option,
+                                         solve_wheel};
+    int status = -1;
+    CLI_RUN_STEPS(status, R, steps);
     if (status < 0) {
         write_wheel(R);
         status = CLI_EXIT_OK;

@@ -92,6 +92,9 @@ int cli_setup_option(cli_setup *s, cli_args *a);
  * message. */
 int cli_setup_load(cli_setup *s);
 
+/* cli_setup_load as a command step: -1 to go on, else the exit status. */
+int cli_setup_step(cli_setup *s);
+
 /* The help text lines of the setup options, for the --help of solve and
  * curve. */
 extern const char cli_setup_help[];
@@ -204,6 +207,15 @@ drawbar_solver *cli_solver_new(int ok);
  * else the exit status of cli_status_exit_e(rc, what, the solver's
  * report), its message printed. */
 int cli_solver_end(drawbar_solver *solver, int rc, const char *what);
+
+/* A command's steps in turn, while each returns -1 (go on): STATUS (-1 on
+ * entry) becomes the first other value (an exit status), or stays -1.
+ * STEPS is an array of functions taking R. */
+#define CLI_RUN_STEPS(status, R, steps)                                    \
+    for (size_t cli_step_ = 0;                                             \
+         (status) < 0 && cli_step_ < sizeof(steps) / sizeof *(steps);     \
+         cli_step_++)                                                      \
+    (status) = (steps)[cli_step_](R)
 
 /* A zeroed block of size bytes for a command's state, or NULL after
  * printing "out of memory". */
