@@ -456,6 +456,10 @@ static void ballast_report(const ballast_run *R)
                "equilibrium at this pull\n");
 }
 
+/* The steps of cmd_ballast, in order. */
+static int (*const ballast_steps[])(ballast_run *) = {
+    parse_ballast_args, ballast_options, load_ballast_inputs, advise_run};
+
 int cmd_ballast(int argc, char **argv)
 {
     ballast_run *R = cli_alloc_run(sizeof *R);
@@ -463,10 +467,8 @@ int cmd_ballast(int argc, char **argv)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&R->a, argc, argv, "drawbar ballast");
     cli_setup_init(&R->setup);
-    int (*const steps[])(ballast_run *) = {
-        parse_ballast_args, ballast_options, load_ballast_inputs, advise_run};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, ballast_steps);
     if (status < 0) {
         ballast_report(R);
         status = cli_finish_stdout(CLI_EXIT_OK);

@@ -489,6 +489,10 @@ static int output_compare(compare_cmd *C)
     return cli_finish_stdout(status);
 }
 
+/* The steps of cmd_compare, in order. */
+static int (*const compare_steps[])(compare_cmd *) = {
+    parse_compare_args, load_compare, solve_models, output_compare};
+
 int cmd_compare(int argc, char **argv)
 {
     compare_cmd *C = cli_alloc_run(sizeof *C);
@@ -496,10 +500,8 @@ int cmd_compare(int argc, char **argv)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&C->a, argc, argv, "drawbar compare");
     cli_setup_init(&C->setup);
-    int (*const steps[])(compare_cmd *) = {parse_compare_args, load_compare,
-                                           solve_models, output_compare};
     int status = -1;
-    CLI_RUN_STEPS(status, C, steps);
+    CLI_RUN_STEPS(status, C, compare_steps);
     free_runs(C->runs, C->nmodels);
     free(C);
     return status;

@@ -172,6 +172,10 @@ static int write_curve(const curve_run *R)
     return cli_finish_stdout(status);
 }
 
+/* The steps of cmd_curve, in order. */
+static int (*const curve_steps[])(curve_run *) = {
+    parse_curve_args, load_curve_setup, solve_curve};
+
 int cmd_curve(int argc, char **argv)
 {
     curve_run *R = cli_alloc_run(sizeof *R);
@@ -179,10 +183,8 @@ int cmd_curve(int argc, char **argv)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&R->a, argc, argv, "drawbar curve");
     cli_setup_init(&R->setup);
-    int (*const steps[])(curve_run *) = {parse_curve_args, load_curve_setup,
-                                         solve_curve};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, curve_steps);
     if (status < 0)
         status = write_curve(R);
     free(R->pts);

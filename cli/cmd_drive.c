@@ -236,6 +236,10 @@ static int plot_drives(const drive_run *R)
     return CLI_EXIT_OK;
 }
 
+/* The steps of cmd_compare_drive, in order. */
+static int (*const compare_drive_steps[])(drive_run *) = {
+    parse_drive_args, parse_speed, load_drive_setup, solve_drives};
+
 int cmd_compare_drive(int argc, char **argv)
 {
     drive_run *R = cli_alloc_run(sizeof *R);
@@ -244,10 +248,8 @@ int cmd_compare_drive(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar compare-drive");
     cli_setup_init(&R->setup);
-    int (*const steps[])(drive_run *) = {parse_drive_args, parse_speed,
-                                         load_drive_setup, solve_drives};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, compare_drive_steps);
     if (status < 0) {
         if (R->format == CLI_FORMAT_CSV) {
             write_drive_csv(R);

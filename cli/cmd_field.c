@@ -807,6 +807,11 @@ static int output_field(field_run *R)
     return status;
 }
 
+/* The steps of cmd_field, in order. */
+static int (*const field_steps[])(field_run *) = {
+    parse_field_args, check_field_args, load_field_inputs, parse_job,
+    parse_throttle, solve_field};
+
 int cmd_field(int argc, char **argv)
 {
     field_run *R = cli_alloc_run(sizeof *R);
@@ -815,11 +820,8 @@ int cmd_field(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar field");
     cli_setup_init(&R->setup);
-    int (*const steps[])(field_run *) = {
-        parse_field_args, check_field_args, load_field_inputs,
-        parse_job,        parse_throttle,   solve_field};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, field_steps);
     if (status < 0)
         status = cli_finish_stdout(output_field(R));
     free(R->pts);

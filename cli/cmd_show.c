@@ -202,15 +202,18 @@ static int output_show(const show_run *R)
     return CLI_EXIT_OK;
 }
 
+/* The steps of cmd_show, in order. */
+static int (*const show_steps[])(show_run *) = {
+    parse_show_args, load_show_input};
+
 int cmd_show(int argc, char **argv)
 {
     show_run *R = cli_alloc_run(sizeof *R);
     if (!R)
         return CLI_EXIT_INTERNAL;
     cli_args_init(&R->a, argc, argv, "drawbar show");
-    int (*const steps[])(show_run *) = {parse_show_args, load_show_input};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, show_steps);
     if (status < 0)
         status = output_show(R);
     free(R);

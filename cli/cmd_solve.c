@@ -138,6 +138,10 @@ static void write_point(const solve_run *R)
     }
 }
 
+/* The steps of cmd_solve, in order. */
+static int (*const solve_steps[])(solve_run *) = {
+    parse_solve_args, load_solve_setup, parse_job, solve_point};
+
 int cmd_solve(int argc, char **argv)
 {
     solve_run *R = cli_alloc_run(sizeof *R);
@@ -146,10 +150,8 @@ int cmd_solve(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar solve");
     cli_setup_init(&R->setup);
-    int (*const steps[])(solve_run *) = {parse_solve_args, load_solve_setup,
-                                         parse_job, solve_point};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, solve_steps);
     if (status < 0) {
         write_point(R);
         status = cli_finish_stdout(CLI_EXIT_OK);

@@ -686,16 +686,18 @@ static int prepare_output(study *S)
 }
 
 /* Parse, load and prepare: -1 to go on, else the exit status. */
+/* The steps of study_prepare, in order. */
+static int (*const study_prepare_steps[])(study *) = {
+    parse_study_args, parse_grid, parse_method, find_regressors, load_inputs,
+    prepare_output};
+
 static int study_prepare(study *S, int argc, char **argv)
 {
     cli_args_init(&S->a, argc, argv, "drawbar study");
     cli_setup_init(&S->setup);
     drawbar_study_default(&S->spec);
-    int (*const steps[])(study *) = {parse_study_args, parse_grid,
-                                     parse_method,     find_regressors,
-                                     load_inputs,      prepare_output};
     int pr = -1;
-    CLI_RUN_STEPS(pr, S, steps);
+    CLI_RUN_STEPS(pr, S, study_prepare_steps);
     return pr;
 }
 

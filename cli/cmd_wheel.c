@@ -236,6 +236,10 @@ static void write_wheel(const wheel_run *R)
     }
 }
 
+/* The steps of cmd_wheel, in order. */
+static int (*const wheel_steps[])(wheel_run *) = {
+    parse_wheel_args, parse_rig, load_rig_soil, slips_option, solve_wheel};
+
 int cmd_wheel(int argc, char **argv)
 {
     wheel_run *R = cli_alloc_run(sizeof *R);
@@ -244,11 +248,8 @@ int cmd_wheel(int argc, char **argv)
     R->soil_arg = "lete-sand";
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar wheel");
-    int (*const steps[])(wheel_run *) = {parse_wheel_args, parse_rig,
-                                         load_rig_soil, slips_option,
-                                         solve_wheel};
     int status = -1;
-    CLI_RUN_STEPS(status, R, steps);
+    CLI_RUN_STEPS(status, R, wheel_steps);
     if (status < 0) {
         write_wheel(R);
         status = CLI_EXIT_OK;

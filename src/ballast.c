@@ -282,11 +282,8 @@ int drawbar_ballast_advice(drawbar_solver *ws, const drawbar_tractor *t,
                            double F_DP, const drawbar_ballast_options *opts,
                            drawbar_ballast_result *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = ballast_advice_run(ws, t, sf, sr, F_DP, opts, out);
-    return dbi_solver_end(ws, rc, "drawbar_ballast_advice");
+    DBI_SOLVER_CALL(ws, "drawbar_ballast_advice",
+        ballast_advice_run(ws, t, sf, sr, F_DP, opts, out));
 }
 
 /* ---- tyre inflation pressure advice ---------------------------------------
@@ -569,9 +566,6 @@ int drawbar_tyre_pressure_advice(drawbar_solver *ws, const drawbar_tractor *t,
                                  const drawbar_tyre_pressure_options *opts,
                                  drawbar_tyre_pressure_result *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = tyre_pressure_advice_run(ws, t, sf, sr, F_DP, opts, out);
-    return dbi_solver_end(ws, rc, "drawbar_tyre_pressure_advice");
+    DBI_SOLVER_CALL(ws, "drawbar_tyre_pressure_advice",
+        tyre_pressure_advice_run(ws, t, sf, sr, F_DP, opts, out));
 }

@@ -180,15 +180,9 @@ typedef struct {
 static void ctx_free(fitctx *c)
 {
     drawbar_solver_free(c->ws);
-    free(c->order);
-    free(c->u_cache);
-    free(c->f_cache);
-    free(c->pts);
-    free(c->pts2);
-    free(c->f2);
-    free(c->model);
-    free(c->status);
-    free(c->limit);
+    void *const bufs[] = {c->order, c->u_cache, c->f_cache, c->pts, c->pts2,
+        c->f2, c->model, c->status, c->limit};
+    dbi_free_each(bufs, sizeof bufs / sizeof *bufs);
     memset(c, 0, sizeof *c);
 }
 
@@ -890,12 +884,9 @@ void drawbar_calib_result_free(drawbar_calib_result *res)
 {
     if (!res)
         return;
-    free(res->R2_test);
-    free(res->rmse_test);
-    free(res->count_test);
-    free(res->model);
-    free(res->status);
-    free(res->limit);
+    void *const bufs[] = {res->R2_test, res->rmse_test, res->count_test,
+        res->model, res->status, res->limit};
+    dbi_free_each(bufs, sizeof bufs / sizeof *bufs);
     memset(res, 0, sizeof *res);
 }
 

@@ -172,11 +172,8 @@ int drawbar_curve(drawbar_solver *ws, const drawbar_tractor *t,
                   const drawbar_soil *sf, const drawbar_soil *sr, int npoints,
                   double F_max, drawbar_point *pts, drawbar_curve_info *info)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = curve_run(ws, t, sf, sr, npoints, F_max, pts, info);
-    return dbi_solver_end(ws, rc, "drawbar_curve");
+    DBI_SOLVER_CALL(ws, "drawbar_curve",
+        curve_run(ws, t, sf, sr, npoints, F_max, pts, info));
 }
 
 static int sweet_spot_run(drawbar_solver *ws, const drawbar_tractor *t,
@@ -199,9 +196,6 @@ int drawbar_sweet_spot(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr,
                        drawbar_point *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = sweet_spot_run(ws, t, sf, sr, out);
-    return dbi_solver_end(ws, rc, "drawbar_sweet_spot");
+    DBI_SOLVER_CALL(ws, "drawbar_sweet_spot",
+        sweet_spot_run(ws, t, sf, sr, out));
 }

@@ -691,11 +691,9 @@ int drawbar_solve_slip(drawbar_solver *ws, const drawbar_tractor *t,
                        const drawbar_soil *sf, const drawbar_soil *sr, double sigma,
                        const drawbar_point *guess, drawbar_point *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = verify_point(ws, t, solve_slip_run(ws, t, sf, sr, sigma, guess, out), out);
-    return dbi_solver_end(ws, rc, "drawbar_solve_slip");
+    DBI_SOLVER_CALL(ws, "drawbar_solve_slip",
+        verify_point(ws, t, solve_slip_run(ws, t, sf, sr, sigma, guess, out),
+                     out));
 }
 
 /* ---- traction limit --------------------------------------------------------- */
@@ -846,11 +844,8 @@ int drawbar_traction_limit(drawbar_solver *ws, const drawbar_tractor *t,
                            const drawbar_soil *sf, const drawbar_soil *sr,
                            drawbar_point *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = verify_point(ws, t, traction_limit_run(ws, t, sf, sr, out), out);
-    return dbi_solver_end(ws, rc, "drawbar_traction_limit");
+    DBI_SOLVER_CALL(ws, "drawbar_traction_limit",
+        verify_point(ws, t, traction_limit_run(ws, t, sf, sr, out), out));
 }
 
 /* ---- the robust path: bracketing on the driven slip -------------------------- */

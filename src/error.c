@@ -3,6 +3,7 @@
  */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
@@ -16,6 +17,12 @@ void drawbar_error_init(drawbar_error *err)
 }
 
 /* Copy src into dst (size n), cut at a UTF-8 character boundary. */
+void dbi_free_each(void *const *p, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free(p[i]);
+}
+
 void dbi_copy_text(char *dst, size_t n, const char *src)
 {
     size_t len;

@@ -56,6 +56,20 @@ int dbi_error_prefix(drawbar_error *err, int status, const char *fmt, ...)
 void dbi_solver_begin(struct drawbar_solver *ws);
 int dbi_solver_end(struct drawbar_solver *ws, int status, const char *call);
 
+/* The body of a public call taking the solver ws: returns DRAWBAR_EINVAL
+ * without a solver, else evaluates RUN (the call's status) between
+ * dbi_solver_begin and dbi_solver_end(ws, RUN, CALL) and returns that. */
+#define DBI_SOLVER_CALL(ws, call, run)                                     \
+    do {                                                                   \
+        if (!(ws))                                                         \
+            return DRAWBAR_EINVAL;                                         \
+        dbi_solver_begin(ws);                                              \
+        return dbi_solver_end((ws), (run), (call));                        \
+    } while (0)
+
+/* free() each of the n blocks in p (NULL entries allowed). */
+void dbi_free_each(void *const *p, size_t n);
+
 /* Copy src into dst of size n, cut at a UTF-8 character boundary. */
 void dbi_copy_text(char *dst, size_t n, const char *src);
 

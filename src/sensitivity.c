@@ -233,9 +233,6 @@ int drawbar_gradient(drawbar_solver *ws, const drawbar_tractor *t,
                      const drawbar_point *p, int np, const char *const *names,
                      double *d_eta)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = gradient_run(ws, t, sf, sr, p, np, names, d_eta);
-    return dbi_solver_end(ws, rc, "drawbar_gradient");
+    DBI_SOLVER_CALL(ws, "drawbar_gradient",
+        gradient_run(ws, t, sf, sr, p, np, names, d_eta));
 }

@@ -223,11 +223,9 @@ void drawbar_study_result_free(drawbar_study_result *res)
 {
     if (!res)
         return;
-    free(res->x);
-    free(res->status);
-    free(res->points);
-    free(res->grad);
-    free(res->grad_status);
+    void *const bufs[] = {res->x, res->status, res->points, res->grad,
+        res->grad_status};
+    dbi_free_each(bufs, sizeof bufs / sizeof *bufs);
     memset(res, 0, sizeof *res);
 }
 
@@ -877,11 +875,9 @@ int drawbar_maximise_eta(drawbar_solver *ws, const drawbar_tractor *t,
                          double lo, double hi, double *x_opt,
                          drawbar_point *best)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = maximise_eta_run(ws, t, sf, sr, F_DP, pull_sweet, name, lo, hi, x_opt, best);
-    return dbi_solver_end(ws, rc, "drawbar_maximise_eta");
+    DBI_SOLVER_CALL(ws, "drawbar_maximise_eta",
+        maximise_eta_run(ws, t, sf, sr, F_DP, pull_sweet, name, lo, hi, x_opt,
+                         best));
 }
 
 int drawbar_maximise_eta_grid(const drawbar_tractor *t, const drawbar_soil *sf,

@@ -139,12 +139,9 @@ void drawbar_study_optimum_free(drawbar_study_optimum *opt)
 {
     if (!opt)
         return;
-    free(opt->C);
-    free(opt->B);
-    free(opt->x_model);
-    free(opt->eta_model);
-    free(opt->status);
-    free(opt->x_regression);
+    void *const bufs[] = {opt->C, opt->B, opt->x_model, opt->eta_model,
+        opt->status, opt->x_regression};
+    dbi_free_each(bufs, sizeof bufs / sizeof *bufs);
     memset(opt, 0, sizeof *opt);
 }
 

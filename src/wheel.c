@@ -538,11 +538,8 @@ int drawbar_wheel_forces(drawbar_solver *ws, double r, double b,
                          const drawbar_soil *soil, double s, double theta_1,
                          drawbar_wheel *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = wheel_forces_run(ws, r, b, soil, s, theta_1, out);
-    return dbi_solver_end(ws, rc, "drawbar_wheel_forces");
+    DBI_SOLVER_CALL(ws, "drawbar_wheel_forces",
+        wheel_forces_run(ws, r, b, soil, s, theta_1, out));
 }
 
 /*
@@ -597,9 +594,6 @@ int drawbar_wheel_solve_load(drawbar_solver *ws, double r, double b,
                              const drawbar_soil *soil, double s, double V,
                              drawbar_wheel *out)
 {
-    if (!ws)
-        return DRAWBAR_EINVAL;
-    dbi_solver_begin(ws);
-    int rc = wheel_solve_load_run(ws, r, b, soil, s, V, out);
-    return dbi_solver_end(ws, rc, "drawbar_wheel_solve_load");
+    DBI_SOLVER_CALL(ws, "drawbar_wheel_solve_load",
+        wheel_solve_load_run(ws, r, b, soil, s, V, out));
 }
