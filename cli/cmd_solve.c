@@ -85,6 +85,11 @@ static int parse_job(solve_run *R)
     return pr;
 }
 
+static int load_solve_setup(solve_run *R)
+{
+    return cli_setup_step(&R->setup);
+}
+
 static int solve_point(solve_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
@@ -133,6 +138,10 @@ static void write_point(const solve_run *R)
     }
 }
 
+/* The steps of cmd_solve, in order. */
+static int (*const solve_steps[])(solve_run *) = {
+    parse_solve_args, load_solve_setup, parse_job, solve_point};
+
 int cmd_solve(int argc, char **argv)
 {
     solve_run *R = cli_alloc_run(sizeof *R);
@@ -141,13 +150,8 @@ int cmd_solve(int argc, char **argv)
     R->format_arg = "text";
     cli_args_init(&R->a, argc, argv, "drawbar solve");
     cli_setup_init(&R->setup);
-    int status = parse_solve_args(R);
-    if (status < 0 && (status = cli_setup_load(&R->setup)) == CLI_EXIT_OK)
-        status = -1;
-    if (status < 0)
-        status = parse_job(R);
-    if (status < 0)
-        status = solve_point(R);
+    int status = -1;
+    CLI_RUN_STEPS(status, R, solve_steps);
     if (status < 0) {
         write_point(R);
         status = cli_finish_stdout(CLI_EXIT_OK);
