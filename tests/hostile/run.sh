@@ -237,24 +237,33 @@ if [ "$(id -u)" -eq 0 ] && id nobody >/dev/null 2>&1; then
         AS="runuser -u nobody --"
     fi
 fi
+# the unprivileged user may not reach the build tree (a clone under /root):
+# then it runs a copy of the program and its library from the test folder
+ND=$D
+if [ -n "$AS" ] && ! $AS "$D" --version >/dev/null 2>&1; then
+    mkdir -p nbin
+    cp "$D" nbin/drawbar && cp -P "$(dirname "$D")"/libdrawbar.so* nbin/
+    chmod -R a+rX nbin
+    ND="env LD_LIBRARY_PATH=$T/nbin $T/nbin/drawbar"
+fi
 if [ -n "$AS" ]; then
     mkdir -p u && chown nobody u
     echo theirs > u/ro.ini && chmod 444 u/ro.ini   # owned by root
-    $AS "$D" show tractor standard --output u/ro.ini >/dev/null 2>err.txt
+    $AS $ND show tractor standard --output u/ro.ini >/dev/null 2>err.txt
     rc=$?
     check "as nobody: 0444 file of another user not replaced (exit $rc)" \
         $([ $rc -eq 5 ] && [ "$(cat u/ro.ini)" = theirs ] && [ "$(stat -c %U u/ro.ini)" = root ] && echo 0 || echo 1) "$(cat err.txt)"
     $AS sh -c "umask 022; echo x > u/mine.ini; chmod 600 u/mine.ini"
-    $AS "$D" show tractor standard --output u/mine.ini >/dev/null 2>&1
+    $AS $ND show tractor standard --output u/mine.ini >/dev/null 2>&1
     check "as nobody: a 0600 file stays 0600 and its owner's" \
         $([ "$(stat -c %a:%U u/mine.ini)" = 600:nobody ] && [ "$(wc -l <u/mine.ini)" -gt 5 ] && echo 0 || echo 1) "$(stat -c %a:%U u/mine.ini)"
-    $AS "$D" study --levels 3 --no-plots --quiet --out u/st >/dev/null 2>&1
+    $AS $ND study --levels 3 --no-plots --quiet --out u/st >/dev/null 2>&1
     rc=$?
     why=$(verify u/st)
     check "as nobody: study --out in its own folder (exit $rc)" \
         $([ $rc -eq 0 ] && [ -z "$why" ] && echo 0 || echo 1) "$why"
     mkdir -p rootonly
-    $AS "$D" study --levels 3 --no-plots --quiet --out rootonly >/dev/null 2>err.txt
+    $AS $ND study --levels 3 --no-plots --quiet --out rootonly >/dev/null 2>err.txt
     rc=$?
     check "as nobody: study --out into a folder of root refused (exit $rc), message" \
         $([ $rc -eq 5 ] && [ -s err.txt ] && [ -z "$(ls -A rootonly)" ] && echo 0 || echo 1) "$(cat err.txt)"
