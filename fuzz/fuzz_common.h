@@ -121,7 +121,7 @@ static inline void fuzz_check_solve(const drawbar_tractor *t, const drawbar_soil
     int rc = drawbar_solve(ws, t, s, s, F, NULL, &p);
     FUZZ_ASSERT(rc == DRAWBAR_OK || rc == DRAWBAR_EINVAL ||
                 rc == DRAWBAR_ENOEQUIL || rc == DRAWBAR_ENOCONV ||
-                rc == DRAWBAR_ERANGE);
+                rc == DRAWBAR_ERANGE || rc == DRAWBAR_EPHYS);
     if (rc == DRAWBAR_OK) {
         double v[] = {p.F_DP, p.s_f, p.s_r, p.theta_1f, p.theta_1r,
                       p.theta_mf, p.theta_mr, p.theta_2f, p.theta_2r,
