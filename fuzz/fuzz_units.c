@@ -18,7 +18,7 @@
 static const char *const fuzz_dimensions[] = {
     "length", "force",  "mass",          "pressure", "angle",
     "ratio",  "speed",  "angular_speed", "torque",   "power",
-    "none",   "modulus", "no-such-dimension"};
+    "none",   "modulus", "density", "no-such-dimension"};
 #define FUZZ_NDIM (sizeof fuzz_dimensions / sizeof fuzz_dimensions[0])
 
 static void check_message(int rc, const drawbar_error *err)

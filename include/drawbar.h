@@ -2766,6 +2766,61 @@ DRAWBAR_API int drawbar_tyre_subsoil_stress(double V, double p_i, double p_r,
                                             double z, double *sigma_z,
                                             drawbar_error *err);
 
+/* ---- The soil's strength from texture, bulk density and water content
+ * (doc/model.md section 16, (S.10)-(S.15)) ----------------------------- */
+
+/* Texture classes of the European / FAO classification (the soil strength
+ * relation): the surface texture classes of the European Soil Database by
+ * the clay (< 2 um) and sand (> 50 um) mass fractions, see
+ * drawbar_texture_eu_class. */
+enum drawbar_texture_eu {
+    DRAWBAR_TEXTURE_EU_COARSE = 1,  /* clay < 18 %, sand > 65 %            */
+    DRAWBAR_TEXTURE_EU_MEDIUM,      /* 18 <= clay < 35 % and sand >= 15 %,
+                                       or clay < 18 % and 15 <= sand <= 65 % */
+    DRAWBAR_TEXTURE_EU_MEDIUM_FINE, /* clay < 35 %, sand < 15 %            */
+    DRAWBAR_TEXTURE_EU_FINE,        /* 35 <= clay < 60 %                   */
+    DRAWBAR_TEXTURE_EU_VERY_FINE    /* clay >= 60 %                        */
+};
+#define DRAWBAR_TEXTURES_EU 5
+
+/* The name of class cls: "coarse", "medium", "medium fine", "fine",
+ * "very fine"; NULL if cls is not a class. */
+DRAWBAR_API const char *drawbar_texture_eu_name(int cls);
+
+/* The class of a name, -1 when unknown; case, '-', '_' and ' ' are
+ * ignored as in drawbar_texture_index ("Medium-Fine", "medium_fine",
+ * "mediumfine" are DRAWBAR_TEXTURE_EU_MEDIUM_FINE). */
+DRAWBAR_API int drawbar_texture_eu_index(const char *name);
+
+/* The class of a soil from its clay and sand mass fractions (0..1 each,
+ * clay + sand <= 1) into *cls (S.10).  DRAWBAR_OK, or DRAWBAR_EINVAL with
+ * err naming "clay" or "sand" and the allowed range. */
+DRAWBAR_API int drawbar_texture_eu_class(double clay, double sand, int *cls,
+                                         drawbar_error *err);
+
+/* The bulk density and water content the relation is used on (an assumed
+ * domain, doc/model.md (S.15): the paper's ranges were not available). */
+#define DRAWBAR_PC_RHO_MIN 1100.0 /* dry bulk density, kg/m^3 (1.10 g/cm^3) */
+#define DRAWBAR_PC_RHO_MAX 1700.0 /* kg/m^3 (1.70 g/cm^3)                 */
+#define DRAWBAR_PC_W_MIN 0.05     /* gravimetric water content, kg/kg      */
+#define DRAWBAR_PC_W_MAX 0.40     /* kg/kg                                  */
+
+/* Precompression stress (Pa) of a surface layer by the linear
+ * pedotransfer functions of Saffih-Hdadi, Defossez, Richard, Cui, Tang &
+ * Chaplain (2009), Soil & Tillage Research 105, 96-103, per texture class
+ * (S.11)-(S.15): cls an enum drawbar_texture_eu, rho_d the dry bulk
+ * density (kg/m^3), w the gravimetric water content (kg/kg).  E.g. medium,
+ * 1400 kg/m^3: -136 + 155 * 1.40 = 81.0 kPa, *sigma_pc = 81000.
+ * DRAWBAR_OK; DRAWBAR_EINVAL with err naming "texture" (not a class),
+ * "bulk_density" or "water_content" (outside DRAWBAR_PC_RHO_MIN ..
+ * DRAWBAR_PC_RHO_MAX, DRAWBAR_PC_W_MIN .. DRAWBAR_PC_W_MAX: "allowed
+ * [lo, hi] unit"), or "bulk_density" when the relation gives a stress that
+ * is not positive there (*sigma_pc untouched on failure).  The relation
+ * was fitted on surface layers: below them it is an extrapolation. */
+DRAWBAR_API int drawbar_precompression_stress(int cls, double rho_d, double w,
+                                              double *sigma_pc,
+                                              drawbar_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -121,7 +121,8 @@ extern "C" {
  * Parse "27.5kN", "27500 N", "0.56m", "600 mm", "44%", "46 deg", "0.9 kPa",
  * "1.2bar", "7380 kg" into an SI value.  dimension is a drawbar_param
  * dimension: "length", "force", "mass", "pressure", "angle", "ratio",
- * "none", "modulus", "speed", "angular_speed", "torque", "power".  A bare
+ * "none", "modulus", "speed", "angular_speed", "torque", "power",
+ * "density" (kg/m3, g/cm3, Mg/m3, t/m3; "1.45g/cm3" = 1450 kg/m^3).  A bare
  * number is SI; the number is a plain decimal (no hex, NaN or Inf); units
  * are case-sensitive.  err->message e.g. "unknown unit 'kgf' (allowed for a
  * force: N, kN, MN, lbf)", err->value the text.

@@ -63,6 +63,11 @@ static const unit_def torque_units[] = {
     {"kN m", 1000, 1}, {NULL, 0, 0}};
 static const unit_def power_units[] = {
     {"W", 1, 1}, {"kW", 1000, 1}, {"hp", HP_W, 1}, {NULL, 0, 0}};
+/* Bulk density: g/cm^3 = Mg/m^3 = t/m^3 = 1000 kg/m^3. */
+static const unit_def density_units[] = {
+    {"kg/m3", 1, 1},      {"kg/m^3", 1, 1},      {"g/cm3", 1000, 1},
+    {"g/cm^3", 1000, 1},  {"Mg/m3", 1000, 1},    {"Mg/m^3", 1000, 1},
+    {"t/m3", 1000, 1},    {"t/m^3", 1000, 1},    {NULL, 0, 0}};
 static const unit_def no_units[] = {{NULL, 0, 0}};
 
 static const dimension_def dimensions[] = {
@@ -77,6 +82,8 @@ static const dimension_def dimensions[] = {
      angular_speed_units},
     {"torque", "a torque", "N m, Nm, N\xc2\xb7m, kNm, kN m", torque_units},
     {"power", "a power", "W, kW, hp", power_units},
+    {"density", "a density", "kg/m3, g/cm3, Mg/m3, t/m3 (or with ^3)",
+     density_units},
     {"none", "a dimensionless number", "a bare number only", no_units},
     {"modulus", "a Bekker modulus",
      "a bare SI number only (N m^-(n+1) or N m^-(n+2))", no_units},

@@ -133,6 +133,14 @@ static void test_speed_power_torque(void **state)
     ok("194000 W", "power", 194000.0, 0);
     /* mechanical hp: 550 ft lbf/s = 550 * 0.3048 * 4.4482216152605 W */
     ok("1 hp", "power", 745.6998715822702, TOL);
+    /* density: 1 g/cm^3 = 1e-3 kg / 1e-6 m^3 = 1000 kg/m^3 = 1 Mg/m^3 */
+    ok("1450 kg/m3", "density", 1450.0, 0);
+    ok("1450 kg/m^3", "density", 1450.0, 0);
+    ok("1.45g/cm3", "density", 1450.0, TOL);
+    ok("1.45 g/cm^3", "density", 1450.0, TOL);
+    ok("1.45 Mg/m3", "density", 1450.0, TOL);
+    ok("1.45 t/m^3", "density", 1450.0, TOL);
+    bad("1.45 g/cc", "density", "unknown unit", "g/cm3");
 }
 
 static void test_none_modulus(void **state)
