@@ -80,6 +80,17 @@ static const char ballast_usage[] =
     "                          (e.g. the soil's precompression stress, 80kPa):\n"
     "                          the advised ballast and pressures are the best\n"
     "                          eta_T among those within it; risk = stress / S\n"
+    "  --texture-eu CLASS      instead of S, estimate the soil's strength\n"
+    "                          (precompression stress, Saffih-Hdadi et al.\n"
+    "                          2009, a surface-layer relation) as S: the\n"
+    "                          class coarse, medium, 'medium fine', fine,\n"
+    "                          'very fine' (European / FAO), with\n"
+    "                          --bulk-density and --water-content\n"
+    "  --clay P --sand P       the class from clay and sand (25%%, 0.25)\n"
+    "  --bulk-density D        dry bulk density of the estimate (1.45g/cm3,\n"
+    "                          1450kg/m3; 1.10 .. 1.70 g/cm3)\n"
+    "  --water-content W       gravimetric water content of the estimate\n"
+    "                          (22%%, 0.22; 5 .. 40 %%)\n"
     "  --working-width W       working width for L/ha: each option's fuel per\n"
     "                          hectare in the gear with the least (the engine\n"
     "                          and gearbox of the tractor preset or file, as\n"
@@ -351,6 +362,7 @@ typedef struct {
     const char *qty_arg[NQUANTITIES];     /* the quantities' values */
     const char *press_arg, *table_arg[2]; /* --tyre-pressure, the tables */
     const char *depth_arg, *conc_arg, *smax_arg; /* the subsoil stress */
+    cli_strength est; /* --texture-eu ...: the limit S estimated */
     double z, v, sigma_max; /* subsoil stress depth, m; factor; limit, Pa */
     int want_pressure;
     drawbar_tyre_pressure_options po;
@@ -390,6 +402,7 @@ static const cli_opt ballast_opts[] = {
     CLI_VALUE("--stress-depth", ballast_run, depth_arg),
     CLI_VALUE("--concentration", ballast_run, conc_arg),
     CLI_VALUE("--max-subsoil-stress", ballast_run, smax_arg),
+    CLI_STRENGTH_OPTS(ballast_run, est),
     CLI_VALUE("--working-width", ballast_run, width_arg),
     CLI_VALUE("--engine", ballast_run, engine_file),
     CLI_FLAG("--profile", ballast_run, profile),
@@ -612,6 +625,27 @@ static void pressure_fuel(const ballast_run *R, char *text, size_t n)
              adv, gc, ga);
 }
 
+/* Where the limit S came from, for the reports. */
+static const char *limit_source(const ballast_run *R)
+{
+    return R->est.given ? "the estimated soil strength"
+                        : "--max-subsoil-stress";
+}
+
+/* The estimate's line: "soil strength: precompression stress 81.0 kPa
+ * (Saffih-Hdadi et al. 2009, ...)". */
+static void estimate_line(const ballast_run *R)
+{
+    char src[256];
+    if (!R->est.given)
+        return;
+    cli_strength_source(&R->est, src, sizeof src);
+    printf("  soil strength: precompression stress %.1f kPa (%s), used as "
+           "--max-subsoil-stress (and with --profile at every depth): below "
+           "the surface layer an extrapolation\n", R->est.sigma_pc * 1e-3,
+           src);
+}
+
 static void ballast_table(const ballast_run *R)
 {
     const drawbar_tractor *t = &R->setup.tractor;
@@ -643,8 +677,12 @@ static void ballast_table(const ballast_run *R)
     printf("  (sigma: vertical stress at %.2f m below one wheel at its static "
            "load and the tyres' current pressure, Keller 2005 contact, Soehne "
            "v = %.2g, doc/model.md section 16%s)\n", R->z, R->v,
-           lim > 0.0 ? "; risk: the larger / --max-subsoil-stress, *: above"
+           lim > 0.0 ? R->est.given ? "; risk: the larger / the estimated soil "
+                                      "strength, *: above"
+                                    : "; risk: the larger / --max-subsoil-stress, "
+                                      "*: above"
                      : "");
+    estimate_line(R);
     fuel_note(R);
 }
 
@@ -676,6 +714,12 @@ static int stress_options(void *state)
                                                  R->smax_arg, "pressure",
                                                  &R->sigma_max)) >= 0)
         return st;
+    if ((st = cli_strength_option(&R->a, &R->est,
+                                  R->smax_arg ? "--max-subsoil-stress"
+                                              : NULL)) >= 0)
+        return st;
+    if (R->est.given) /* over the file's max_subsoil_stress */
+        R->sigma_max = R->est.sigma_pc;
     drawbar_stress_limit lim = {R->sigma_max, R->z, R->v};
     R->o.stress = lim;
     R->po.stress = lim;
@@ -719,7 +763,7 @@ static void stress_report(const ballast_run *R)
     printf("  (recommended pressure: the least allowed one; '-': rigid wheel, "
            "no inflation pressure");
     if (lim > 0.0)
-        printf("; *: above --max-subsoil-stress %.1f kPa", lim * 1e-3);
+        printf("; *: above %s %.1f kPa", limit_source(R), lim * 1e-3);
     printf(")\n");
     if (pr->limit_binds)
         printf("  the traction optimum %.2f / %.2f bar (eta_T %.2f %%) is "
@@ -1046,7 +1090,9 @@ static void profile_rows(const ballast_run *R)
 static void profile_risk(const ballast_run *R)
 {
     printf("  compaction risk, the stress above the soil strength "
-           "(--max-subsoil-stress) of %.1f kPa, from %.3g m down to:\n",
+           "(%s) of %.1f kPa, from %.3g m down to:\n",
+           R->est.given ? "estimated, Saffih-Hdadi et al. 2009"
+                        : "--max-subsoil-stress",
            R->sigma_max * 1e-3, R->pz[0]);
     for (int j = 0; j < R->nprof; j++) {
         const ballast_profile *P = &R->prof[j];
@@ -1090,8 +1136,9 @@ static void profile_report(const ballast_run *R)
         profile_risk(R);
     else
         printf("  (give --max-subsoil-stress S, the soil's strength "
-               "(precompression stress, e.g. 80kPa), for the risk per "
-               "depth)\n");
+               "(precompression stress, e.g. 80kPa), or --texture-eu, "
+               "--bulk-density and --water-content to estimate it, for the "
+               "risk per depth)\n");
 }
 
 static void ballast_text(const ballast_run *R)

@@ -897,3 +897,109 @@ int cli_set_finish(drawbar_outset *set, int status)
     }
     return status;
 }
+
+/* ---- the soil's strength from texture, bulk density and water content
+ * (drawbar compaction, drawbar ballast; drawbar_precompression_stress) ---- */
+
+/* The option of a library key of the estimate. */
+static const char *strength_option_of(const char *key)
+{
+    static const char *const map[][2] = {
+        {"texture", "--texture-eu"}, {"clay", "--clay"}, {"sand", "--sand"},
+        {"bulk_density", "--bulk-density"},
+        {"water_content", "--water-content"}};
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(key, map[i][0]))
+            return map[i][1];
+    return "--texture-eu";
+}
+
+/* e's message without its "key: " head, after the key's option. */
+static int strength_error(cli_args *a, const drawbar_error *e)
+{
+    const char *m = e->message;
+    size_t k = strlen(e->key);
+    if (k && !strncmp(m, e->key, k) && !strncmp(m + k, ": ", 2))
+        m += k + 2;
+    return cli_usage_error(a, "%s: %s", strength_option_of(e->key), m);
+}
+
+int cli_strength_option(cli_args *a, cli_strength *s,
+                        const char *strength_name)
+{
+    static const char *const texture_hint =
+        "coarse, medium, medium fine, fine, very fine (the European / FAO "
+        "classes), or --clay P --sand P";
+    int st;
+    s->given = s->texture_arg || s->clay_arg || s->sand_arg || s->rho_arg
+               || s->w_arg;
+    s->clay = s->sand = NAN;
+    if (!s->given)
+        return -1;
+    const char *first = s->texture_arg ? "--texture-eu"
+                        : s->clay_arg  ? "--clay"
+                        : s->sand_arg  ? "--sand"
+                        : s->rho_arg   ? "--bulk-density"
+                                       : "--water-content";
+    if (strength_name)
+        return cli_usage_error(a, "%s and %s: give the soil's strength or the "
+                               "texture, bulk density and water content it is "
+                               "estimated from, not both", strength_name,
+                               first);
+    if (s->texture_arg && (s->clay_arg || s->sand_arg))
+        return cli_usage_error(a, "--texture-eu and %s: give the class or the "
+                               "clay and sand it follows from, not both",
+                               s->clay_arg ? "--clay" : "--sand");
+    if (!s->texture_arg && !s->clay_arg && !s->sand_arg)
+        return cli_usage_error(a, "%s: the strength estimate needs the "
+                               "texture too: give --texture-eu CLASS (%s)",
+                               first, texture_hint);
+    if (!s->clay_arg != !s->sand_arg)
+        return cli_usage_error(a, "%s: give %s too (the texture class follows "
+                               "from clay and sand)",
+                               s->clay_arg ? "--clay" : "--sand",
+                               s->clay_arg ? "--sand" : "--clay");
+    if (!s->rho_arg)
+        return cli_usage_error(a, "%s: the strength estimate needs "
+                               "--bulk-density D too (the dry bulk density, "
+                               "e.g. 1.45g/cm3)", first);
+    if (!s->w_arg)
+        return cli_usage_error(a, "%s: the strength estimate needs "
+                               "--water-content W too (gravimetric, e.g. 22%% "
+                               "or 0.22)", first);
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (s->texture_arg) {
+        s->cls = drawbar_texture_eu_index(s->texture_arg);
+        if (s->cls < 0)
+            return cli_usage_error(a, "--texture-eu: '%.40s' is not a texture "
+                                   "class: %s", s->texture_arg, texture_hint);
+    } else {
+        if ((st = cli_quantity_option(a, "--clay", s->clay_arg, "ratio",
+                                      &s->clay)) >= 0
+            || (st = cli_quantity_option(a, "--sand", s->sand_arg, "ratio",
+                                         &s->sand)) >= 0)
+            return st;
+        if (drawbar_texture_eu_class(s->clay, s->sand, &s->cls, &e))
+            return strength_error(a, &e);
+    }
+    if ((st = cli_quantity_option(a, "--bulk-density", s->rho_arg, "density",
+                                  &s->rho_d)) >= 0
+        || (st = cli_quantity_option(a, "--water-content", s->w_arg, "ratio",
+                                     &s->w)) >= 0)
+        return st;
+    if (drawbar_precompression_stress(s->cls, s->rho_d, s->w, &s->sigma_pc, &e))
+        return strength_error(a, &e);
+    return -1;
+}
+
+void cli_strength_source(const cli_strength *s, char *text, size_t n)
+{
+    char soil[96] = "";
+    if (isfinite(s->clay))
+        snprintf(soil, sizeof soil, " (clay %.3g %%, sand %.3g %%)",
+                 100.0 * s->clay, 100.0 * s->sand);
+    snprintf(text, n, "Saffih-Hdadi et al. 2009, %s texture%s, %.2f g/cm3, "
+             "%.3g %% water; a surface-layer relation",
+             drawbar_texture_eu_name(s->cls), soil, s->rho_d * 1e-3,
+             100.0 * s->w);
+}

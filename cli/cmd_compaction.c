@@ -44,6 +44,20 @@ static const char compaction_usage[] =
     "                          (default 4.5; 3 wet .. 6 dry soil)\n"
     "  --precompression-stress S  the soil's strength (80kPa, 0.8bar): adds\n"
     "                          the risk = stress / S per depth and axle\n"
+    "                          (default: the tractor file's [ballast]\n"
+    "                          max_subsoil_stress, else no risk)\n"
+    "  --texture-eu CLASS      instead of S, estimate it (Saffih-Hdadi et al.\n"
+    "                          2009): the texture class coarse, medium,\n"
+    "                          'medium fine', fine, 'very fine' (European /\n"
+    "                          FAO classes), with --bulk-density and\n"
+    "                          --water-content\n"
+    "  --clay P --sand P       the class from the clay (< 2 um) and sand\n"
+    "                          (> 50 um) contents (25%%, 0.25), instead of\n"
+    "                          --texture-eu\n"
+    "  --bulk-density D        dry bulk density of the estimate (1.45g/cm3,\n"
+    "                          1450kg/m3, 1.45Mg/m3; 1.10 .. 1.70 g/cm3)\n"
+    "  --water-content W       gravimetric water content of the estimate\n"
+    "                          (22%%, 0.22; 5 .. 40 %%)\n"
     "  --tyre-table-front T    load/inflation table of ONE front tyre,\n"
     "                          PRESSURE:LOAD pairs (0.8bar:3150kg,1.2bar:3900kg)\n"
     "                          for the recommended pressure (default: [ballast]\n"
@@ -61,8 +75,15 @@ static const char compaction_usage[] =
     "the recommended one (the least that carries the wheel load), as the\n"
     "subsoil stress of 'drawbar ballast'.  The soil preset does not enter.\n"
     "\n"
+    "The estimated strength is one value, applied at every depth as S is;\n"
+    "the relation was fitted on surface layers (doc/model.md (S.10)-(S.15)),\n"
+    "so below them it is an extrapolation.\n"
+    "\n"
     "Exit status: 0 ok, 2 bad input (also a tyre table that cannot carry the\n"
     "wheel load), 5 output cannot be written.\n";
+
+/* Where the precompression stress came from. */
+enum pc_source { PC_NONE, PC_GIVEN, PC_ESTIMATE, PC_FILE };
 
 typedef struct {
     cli_args a;
@@ -72,6 +93,8 @@ typedef struct {
     double z[CLI_MAX_DEPTHS];
     int nz;
     double v, sigma_pc; /* factor; precompression stress, Pa (0: none) */
+    cli_strength est;   /* --texture-eu ... : the strength estimated */
+    int pc_from;        /* where sigma_pc came from: enum pc_source */
     drawbar_tyre_load_table table[2];
     drawbar_contact_input in[2]; /* each axle's contact input as used */
     drawbar_contact c[2];
@@ -84,6 +107,7 @@ static const cli_opt compaction_opts[] = {
     CLI_VALUE("--depths", compaction_run, depths_arg),
     CLI_VALUE("--concentration", compaction_run, conc_arg),
     CLI_VALUE("--precompression-stress", compaction_run, pc_arg),
+    CLI_STRENGTH_OPTS(compaction_run, est),
 };
 
 /* --format text|csv, --plot, --depths, --concentration,
@@ -110,16 +134,35 @@ static int check_compaction_args(void *state)
         R->v = v;
     }
     R->sigma_pc = 0.0;
-    if (R->pc_arg)
+    R->pc_from = PC_NONE;
+    if ((st = cli_strength_option(&R->a, &R->est,
+                                  R->pc_arg ? "--precompression-stress"
+                                            : NULL)) >= 0)
+        return st;
+    if (R->est.given) {
+        R->sigma_pc = R->est.sigma_pc;
+        R->pc_from = PC_ESTIMATE;
+    }
+    if (R->pc_arg) {
+        R->pc_from = PC_GIVEN;
         return cli_positive_option(&R->a, "--precompression-stress", R->pc_arg,
                                    "pressure", &R->sigma_pc);
+    }
     return -1;
 }
 
-/* The tyre tables: the tractor file's [ballast] ones, then the options. */
+/* The tyre tables: the tractor file's [ballast] ones, then the options;
+ * without a strength option the file's [ballast] max_subsoil_stress as
+ * the strength. */
 static int compaction_tables(void *state)
 {
     compaction_run *R = state;
+    if (R->pc_from == PC_NONE && R->setup.has_ballast
+        && R->setup.ballast.has_max_subsoil_stress
+        && R->setup.ballast.max_subsoil_stress > 0.0) {
+        R->sigma_pc = R->setup.ballast.max_subsoil_stress;
+        R->pc_from = PC_FILE;
+    }
     drawbar_ballast_options bo;
     drawbar_tyre_pressure_options po;
     drawbar_ballast_file_options(R->setup.has_ballast ? &R->setup.ballast
@@ -208,6 +251,27 @@ static void risk_cell(double ratio, int last)
     printf("  %6.2f%s", ratio, ratio > 1.0 ? " *" : last ? "" : "  ");
 }
 
+/* The strength's line: its value and where it came from. */
+static void strength_line(const compaction_run *R)
+{
+    char src[256];
+    switch (R->pc_from) {
+    case PC_ESTIMATE:
+        cli_strength_source(&R->est, src, sizeof src);
+        break;
+    case PC_FILE:
+        snprintf(src, sizeof src, "the tractor file's [ballast] "
+                 "max_subsoil_stress");
+        break;
+    default:
+        snprintf(src, sizeof src, "given, --precompression-stress");
+    }
+    printf("  soil strength: precompression stress %.1f kPa (%s), the same at "
+           "every depth%s\n", R->sigma_pc * 1e-3, src,
+           R->pc_from == PC_ESTIMATE ? ": below the surface layer an "
+                                       "extrapolation" : "");
+}
+
 static void compaction_text(const compaction_run *R)
 {
     int risk = R->sigma_pc > 0.0;
@@ -215,6 +279,8 @@ static void compaction_text(const compaction_run *R)
            "static load\n\n", R->setup.tractor_arg);
     for (int k = 0; k < 2; k++)
         axle_header(R, k);
+    if (risk)
+        strength_line(R);
     printf("\n  %8s  %11s  %11s%s\n", "depth", "sigma_front", "sigma_rear",
            risk ? "  risk_f    risk_r" : "");
     for (int i = 0; i < R->nz; i++) {
@@ -234,8 +300,9 @@ static void compaction_text(const compaction_run *R)
                * 1e-3);
     printf("; doc/model.md section 16, (S.1)-(S.9))\n");
     if (!risk)
-        printf("  (give --precompression-stress S, the soil's strength, for "
-               "the risk per depth)\n");
+        printf("  (give --precompression-stress S, the soil's strength, or "
+               "--texture-eu, --bulk-density and --water-content to estimate "
+               "it, for the risk per depth)\n");
 }
 
 /* One CSV cell: x as %.6g, or empty when not finite; then sep. */

@@ -390,6 +390,43 @@ int cli_width_option(cli_args *a, const char *text, double *width);
  * on, else the exit status (a usage message "--depths: why" printed). */
 int cli_depths_option(cli_args *a, const char *text, double *z, int *nz);
 
+/* The soil's strength estimated from texture, bulk density and water
+ * content (drawbar compaction, drawbar ballast): the options
+ * --texture-eu CLASS (or --clay P --sand P), --bulk-density D,
+ * --water-content W, and the precompression stress they give
+ * (drawbar_precompression_stress, Saffih-Hdadi et al. 2009). */
+typedef struct {
+    const char *texture_arg, *clay_arg, *sand_arg, *rho_arg, *w_arg;
+    int given;       /* 1: the strength is the estimate (sigma_pc set)   */
+    int cls;         /* enum drawbar_texture_eu                          */
+    double clay, sand; /* mass fractions when given, else NAN            */
+    double rho_d, w; /* dry bulk density kg/m^3, water content kg/kg     */
+    double sigma_pc; /* Pa                                               */
+} cli_strength;
+
+/* The five options' cli_opt entries of a command's state type T whose
+ * cli_strength member is m. */
+#define CLI_STRENGTH_OPTS(T, m)                                          \
+    CLI_VALUE("--texture-eu", T, m.texture_arg),                          \
+    CLI_VALUE("--clay", T, m.clay_arg),                                   \
+    CLI_VALUE("--sand", T, m.sand_arg),                                   \
+    CLI_VALUE("--bulk-density", T, m.rho_arg),                            \
+    CLI_VALUE("--water-content", T, m.w_arg)
+
+/* The estimate of *s from its options (none given: s->given = 0); given
+ * the option strength_name (e.g. "--precompression-stress", NULL when not
+ * given) too, the usage error that both were given; a partial set, the
+ * usage error naming the missing option; a value outside the relation's
+ * domain, the usage error naming the option.  Returns -1 to go on, else
+ * the exit status. */
+int cli_strength_option(cli_args *a, cli_strength *s,
+                        const char *strength_name);
+
+/* Where the estimate's strength came from, for the report: "Saffih-Hdadi
+ * et al. 2009, medium texture, 1.40 g/cm3, 18 % water; a surface-layer
+ * relation" (with the clay and sand when the class came from them). */
+void cli_strength_source(const cli_strength *s, char *text, size_t n);
+
 /* The curve commands' --points (2..1e6; default 51 when points_arg is
  * NULL) into *npoints.  Returns -1 to go on, else the exit status (a usage
  * message printed). */
