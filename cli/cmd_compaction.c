@@ -107,7 +107,11 @@ static const cli_opt compaction_opts[] = {
     CLI_VALUE("--depths", compaction_run, depths_arg),
     CLI_VALUE("--concentration", compaction_run, conc_arg),
     CLI_VALUE("--precompression-stress", compaction_run, pc_arg),
-    CLI_STRENGTH_OPTS(compaction_run, est),
+    CLI_VALUE("--texture-eu", compaction_run, est.texture_arg),
+    CLI_VALUE("--clay", compaction_run, est.clay_arg),
+    CLI_VALUE("--sand", compaction_run, est.sand_arg),
+    CLI_VALUE("--bulk-density", compaction_run, est.rho_arg),
+    CLI_VALUE("--water-content", compaction_run, est.w_arg),
 };
 
 /* --format text|csv, --plot, --depths, --concentration,

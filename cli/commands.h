@@ -394,7 +394,8 @@ int cli_depths_option(cli_args *a, const char *text, double *z, int *nz);
  * content (drawbar compaction, drawbar ballast): the options
  * --texture-eu CLASS (or --clay P --sand P), --bulk-density D,
  * --water-content W, and the precompression stress they give
- * (drawbar_precompression_stress, Saffih-Hdadi et al. 2009). */
+ * (drawbar_precompression_stress, Saffih-Hdadi et al. 2009); each command
+ * lists the five options (CLI_VALUE) into its own cli_strength. */
 typedef struct {
     const char *texture_arg, *clay_arg, *sand_arg, *rho_arg, *w_arg;
     int given;       /* 1: the strength is the estimate (sigma_pc set)   */
@@ -403,15 +404,6 @@ typedef struct {
     double rho_d, w; /* dry bulk density kg/m^3, water content kg/kg     */
     double sigma_pc; /* Pa                                               */
 } cli_strength;
-
-/* The five options' cli_opt entries of a command's state type T whose
- * cli_strength member is m. */
-#define CLI_STRENGTH_OPTS(T, m)                                          \
-    CLI_VALUE("--texture-eu", T, m.texture_arg),                          \
-    CLI_VALUE("--clay", T, m.clay_arg),                                   \
-    CLI_VALUE("--sand", T, m.sand_arg),                                   \
-    CLI_VALUE("--bulk-density", T, m.rho_arg),                            \
-    CLI_VALUE("--water-content", T, m.w_arg)
 
 /* The estimate of *s from its options (none given: s->given = 0); given
  * the option strength_name (e.g. "--precompression-stress", NULL when not
