@@ -21,7 +21,8 @@ from .more import Ballast, BallastMove, Field, ballast, compare, field, wheel
 from .fuel import Fuel
 from .tradeoff import Tradeoff, ballast_tradeoff
 from .pressure import TyrePressure, TyrePressureAxle, tyre_pressure
-from .compaction import CompactionAxle, CompactionProfile, compaction_profile
+from .compaction import (TEXTURES_EU, CompactionAxle, CompactionProfile, compaction_profile,
+                         precompression_stress, texture_eu_class)
 from .sobol import SobolStudy, sobol, sobol_design, sobol_indices, study_sobol
 from .uncertainty import Uncertainty, uncertainty
 
@@ -32,6 +33,7 @@ __all__ = ["Tractor", "Soil", "Point", "Param", "Options", "Curve",
            "wheel", "ballast", "Ballast", "BallastMove", "compare", "field", "Field", "Fuel",
            "ballast_tradeoff", "Tradeoff", "tyre_pressure", "TyrePressure", "TyrePressureAxle",
            "compaction_profile", "CompactionProfile", "CompactionAxle",
+           "precompression_stress", "texture_eu_class", "TEXTURES_EU",
            "sobol", "sobol_design", "sobol_indices", "study_sobol", "SobolStudy",
            "uncertainty", "Uncertainty",
            "Error", "InputError", "NoEquilibriumError", "NoConvergenceError",

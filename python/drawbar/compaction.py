@@ -4,7 +4,7 @@ tools present it."""
 from __future__ import annotations
 
 import math
-from typing import Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -14,7 +14,178 @@ from .api import TractorLike, parse_quantity
 from .model import Tractor, tractor_arg
 from .more import _advice_options, _einval
 
-__all__ = ["compaction_profile", "CompactionProfile", "CompactionAxle"]
+__all__ = ["compaction_profile", "CompactionProfile", "CompactionAxle",
+           "precompression_stress", "texture_eu_class", "TEXTURES_EU"]
+
+# the library's texture classes (enum drawbar_texture_eu, 1 .. DRAWBAR_TEXTURES_EU)
+TEXTURES_EU = tuple(ffi.string(lib.drawbar_texture_eu_name(k)).decode()
+                    for k in range(1, lib.DRAWBAR_TEXTURES_EU + 1))
+"""The texture classes of the European / FAO classification the soil
+strength relation is given for, coarse to very fine
+(``drawbar_texture_eu_name``)."""
+
+STRENGTH_SOURCE = ("Saffih-Hdadi et al. (2009), Soil & Tillage Research 105, 96-103: "
+                   "a relation of surface layers")
+
+
+def _fraction(v, key: str) -> float:
+    """A mass fraction (0..1, or "22%") for the library to check."""
+    try:
+        x = parse_quantity(v, "ratio")
+    except InputError as e:
+        raise e._with(f"{key}: {e.message}", key, str(v)) from None
+    except (TypeError, ValueError):
+        raise _einval(f"{key}: {v!r} is not a mass fraction (0..1, or '22%')", key,
+                      str(v)) from None
+    return x
+
+
+def _texture_class(texture: Union[str, int]) -> int:
+    """The library's class of a name ("medium fine", "Medium-Fine") or of an
+    enum drawbar_texture_eu value; InputError naming "texture"."""
+    if isinstance(texture, str):
+        k = lib.drawbar_texture_eu_index(texture.encode())
+        if k < 0:
+            raise _einval(f"texture: unknown class '{texture}' (the European classes: "
+                          f"{', '.join(TEXTURES_EU)})", "texture", texture)
+        return k
+    if isinstance(texture, bool) or not isinstance(texture, (int, np.integer)):
+        raise _einval(f"texture: {texture!r} is not a texture class ("
+                      f"{', '.join(TEXTURES_EU)})", "texture", str(texture))
+    return int(texture)  # the library checks the range
+
+
+def texture_eu_class(clay: Union[float, str], sand: Union[float, str]) -> str:
+    """The texture class of the European / FAO classification of a soil from
+    its clay (< 2 um) and sand (> 50 um) mass fractions
+    (``drawbar_texture_eu_class``, doc/model.md section 16): the class the
+    soil strength relation of :func:`precompression_stress` takes.
+
+    Parameters
+    ----------
+    clay, sand : float or str
+        Mass fractions of the fine earth, 0..1 (or "22%"), clay + sand <= 1.
+
+    Returns
+    -------
+    str
+        One of :data:`TEXTURES_EU`: "coarse" (clay < 18 %, sand > 65 %),
+        "medium", "medium fine" (clay < 35 %, sand < 15 %), "fine" (clay 35
+        to 60 %), "very fine" (clay >= 60 %).
+
+    Raises
+    ------
+    InputError
+        A fraction outside 0..1 or clay + sand above 1 (the library's
+        message, key "clay" or "sand").
+
+    Examples
+    --------
+    >>> import drawbar
+    >>> drawbar.texture_eu_class("22%", "40%")
+    'medium'
+    >>> drawbar.texture_eu_class(0.45, 0.10)
+    'fine'
+    """
+    c, s = _fraction(clay, "clay"), _fraction(sand, "sand")
+    cls = ffi.new("int *")
+    err = new_error()
+    rc = lib.drawbar_texture_eu_class(c, s, cls, err)
+    if rc != lib.DRAWBAR_OK:
+        raise error_from(rc, err)
+    return ffi.string(lib.drawbar_texture_eu_name(cls[0])).decode()
+
+
+def precompression_stress(texture: Union[None, str, int] = None,
+                          bulk_density: Union[None, float, str] = None,
+                          water_content: Union[None, float, str] = None, *,
+                          clay: Union[None, float, str] = None,
+                          sand: Union[None, float, str] = None) -> float:
+    """The soil's strength, its precompression stress, estimated from the
+    texture, the dry bulk density and the water content
+    (``drawbar_precompression_stress``, doc/model.md section 16): the linear
+    pedotransfer functions of Saffih-Hdadi et al. (2009), Soil & Tillage
+    Research 105, 96-103, one per texture class, in kPa with BD in g/cm3
+    and w in %::
+
+        coarse       -220 + 191 BD + 2.77 w
+        medium       -136 + 155 BD
+        medium fine  -223 + 347 BD - 7.93 w
+        fine         4.19 + 202.54 BD - 10.92 w
+        very fine    7.71 + 112.21 BD - 2.81 w
+
+    The relation was fitted on surface layers: below them the estimate is
+    an extrapolation.  Pass the result as ``precompression_stress`` of
+    :func:`compaction_profile`, or give the soil there as
+    ``soil_strength``.
+
+    Parameters
+    ----------
+    texture : str or int, optional
+        The class, one of :data:`TEXTURES_EU` ("coarse": sandy, "medium":
+        loamy, "medium fine": silty, "fine": clayey, "very fine": heavy
+        clay; case, '-' and '_' ignored), or ``None`` with ``clay`` and
+        ``sand`` (:func:`texture_eu_class`).
+    bulk_density : float or str
+        Dry bulk density, kg/m^3 (a number), or "1.45g/cm3", "1450 kg/m3"
+        (the library's units).
+    water_content : float or str
+        Gravimetric water content, kg/kg (a number), or "22%".
+    clay, sand : float or str, optional
+        Mass fractions (0..1 or "22%") that give the class when ``texture``
+        is not given.
+
+    Returns
+    -------
+    float
+        The precompression stress, Pa.
+
+    Raises
+    ------
+    InputError
+        A missing or unknown argument (named), or an input the library
+        refuses: key "texture", "bulk_density", "water_content" (outside
+        the relation's domain, its message gives the allowed range; also
+        "bulk_density" when the relation gives no positive stress), "clay"
+        or "sand".
+
+    Examples
+    --------
+    >>> import drawbar
+    >>> round(drawbar.precompression_stress("medium", "1.4g/cm3", "18%"), 3)  # -136 + 155 * 1.4 kPa
+    81000.0
+    >>> round(drawbar.precompression_stress("fine", 1450, 0.22))  # 4.19 + 202.54 * 1.45 - 10.92 * 22
+    57633
+    >>> round(drawbar.precompression_stress(bulk_density="1.5g/cm3", water_content="20%",
+    ...                                     clay="10%", sand="80%"))  # coarse
+    121900
+    """
+    if texture is None:
+        if clay is None or sand is None:
+            raise _einval("texture: give the texture class, or the clay and sand fractions",
+                          "texture", "")
+        texture = texture_eu_class(clay, sand)
+    elif clay is not None or sand is not None:
+        raise _einval(f"texture: give the texture class ('{texture}') or clay and sand, "
+                      "not both", "texture", str(texture))
+    cls = _texture_class(texture)
+    values = []
+    for key, v, dim, unit in (("bulk_density", bulk_density, "density", "kg/m^3, or '1.45g/cm3'"),
+                              ("water_content", water_content, "ratio", "kg/kg, or '22%'")):
+        if v is None:
+            raise _einval(f"{key}: needed ({unit})", key, "")
+        try:
+            values.append(parse_quantity(v, dim))
+        except InputError as e:
+            raise e._with(f"{key}: {e.message}", key, str(v)) from None
+        except (TypeError, ValueError):
+            raise _einval(f"{key}: {v!r} is not a number ({unit})", key, str(v)) from None
+    out = ffi.new("double *")
+    err = new_error()
+    rc = lib.drawbar_precompression_stress(cls, values[0], values[1], out, err)
+    if rc != lib.DRAWBAR_OK:
+        raise error_from(rc, err)
+    return out[0]
 
 
 class CompactionAxle:
@@ -78,7 +249,15 @@ class CompactionProfile:
         the soil's strength, the depth is at risk of compaction; NaN without
         a precompression stress.
     precompression_stress : float
-        The soil's strength, Pa (NaN: not given).
+        The soil's strength, Pa (NaN: not known).
+    strength_source : str
+        Where it comes from: ``"given"`` (``precompression_stress``),
+        ``"Saffih-Hdadi et al. (2009), ..."`` (estimated from
+        ``soil_strength``), ``""`` (not known).
+    soil_strength : dict or None
+        The soil the strength is estimated from, in SI: ``texture`` (the
+        class name), ``bulk_density`` (kg/m^3), ``water_content`` (kg/kg);
+        None when not estimated.
     concentration : float
         Soehne's concentration factor used.
     front, rear : CompactionAxle
@@ -93,6 +272,8 @@ class CompactionProfile:
     risk_front: np.ndarray
     risk_rear: np.ndarray
     precompression_stress: float
+    strength_source: str = ""
+    soil_strength: Optional[dict] = None
     concentration: float
     front: CompactionAxle
     rear: CompactionAxle
@@ -158,12 +339,16 @@ def _strength(precompression_stress: Union[None, float, str]) -> float:
     return S
 
 
+precompression_stress_of = precompression_stress  # compaction_profile's argument hides it
+
+
 def compaction_profile(tractor: TractorLike, depths=None,
                        precompression_stress: Union[None, float, str] = None,
                        concentration: float = 4.5,
                        tyre_table_front: Optional[str] = None,
                        tyre_table_rear: Optional[str] = None, *,
-                       reference: TractorLike = None) -> CompactionProfile:
+                       reference: TractorLike = None,
+                       soil_strength: Optional[Mapping[str, Any]] = None) -> CompactionProfile:
     """The stress and the compaction risk per depth below one wheel of each
     axle at its static load (``drawbar_axle_compaction_profile``, doc/model.md
     section 16, (S.9)), with the pressures of the subsoil stress of
@@ -185,8 +370,8 @@ def compaction_profile(tractor: TractorLike, depths=None,
         ``drawbar_compaction_depths_default``, the range the tools show).
     precompression_stress : float or str, optional
         The soil's precompression stress (Pa, or "80kPa"), > 0: the risk is
-        the stress over it.  Default: not known, the risk NaN (drawbar has
-        no pedotransfer relation built in).
+        the stress over it.  Default: not known (nor ``soil_strength``
+        given), the risk NaN.
     concentration : float
         Soehne's concentration factor, (1, 20] (3 wet .. 6 dry soil; 3:
         Boussinesq), default 4.5 (the advice's).
@@ -209,7 +394,9 @@ def compaction_profile(tractor: TractorLike, depths=None,
     Raises
     ------
     InputError
-        Bad input: a depth not > 0, a precompression stress not > 0, a
+        Bad input: a depth not > 0, a precompression stress not > 0, both
+        it and ``soil_strength``, a soil the strength relation refuses (its
+        key: "texture", "bulk_density", "water_content", "clay", "sand"), a
         concentration outside (1, 20], a bad tyre table (the message names
         the argument), a tyre the stress model refuses (the library names
         the contact input, e.g. a section width ``b`` of 1.27 m or more).
@@ -248,6 +435,14 @@ def compaction_profile(tractor: TractorLike, depths=None,
     >>> bool(abs(A.sigma_rear[0] - P.rear.sigma_best) < 1e-9 * P.rear.sigma_best)
     True
 
+    The soil's strength estimated from the soil (here -136 + 155 * 1.4 =
+    81 kPa, a medium texture):
+
+    >>> E = drawbar.compaction_profile("maxxum-115", soil_strength=dict(
+    ...     texture="medium", bulk_density="1.4g/cm3", water_content="18%"))
+    >>> round(E.precompression_stress * 1e-3, 6), E.strength_source[:26]
+    (81.0, 'Saffih-Hdadi et al. (2009)')
+
     A ballasted tractor of the ballast advice, with the tractor as given:
 
     >>> B = drawbar.ballast("maxxum-115", "tilled-loam", "0.35W")
@@ -259,6 +454,29 @@ def compaction_profile(tractor: TractorLike, depths=None,
     ref = tr if reference is None else tractor_arg(reference)
     z = _depths(depths)
     S = _strength(precompression_stress)
+    source = "given" if S > 0.0 else ""
+    soil = None
+    if soil_strength is not None:
+        if precompression_stress is not None:
+            raise _einval("soil_strength: give the precompression stress or the soil to "
+                          "estimate it from, not both", "soil_strength", str(soil_strength))
+        if not isinstance(soil_strength, Mapping):
+            raise _einval(f"soil_strength: {soil_strength!r} is not a dict of "
+                          "precompression_stress's arguments", "soil_strength",
+                          str(soil_strength))
+        known = {"texture", "bulk_density", "water_content", "clay", "sand"}
+        extra = sorted(set(soil_strength) - known)
+        if extra:
+            raise _einval(f"soil_strength: unknown argument '{extra[0]}' (allowed: "
+                          f"{', '.join(sorted(known))})", "soil_strength", str(extra[0]))
+        S = precompression_stress_of(**soil_strength)
+        st = dict(soil_strength)
+        tex = st.get("texture")
+        soil = {"texture": TEXTURES_EU[_texture_class(tex) - 1] if tex is not None
+                else texture_eu_class(st["clay"], st["sand"]),
+                "bulk_density": parse_quantity(st["bulk_density"], "density"),
+                "water_content": parse_quantity(st["water_content"], "ratio")}
+        source = STRENGTH_SOURCE
     if isinstance(concentration, bool) or not isinstance(concentration, (int, float, np.number)):
         raise _einval(f"concentration: {concentration!r} is not a number in (1, 20]",
                       "concentration", str(concentration))
@@ -272,6 +490,8 @@ def compaction_profile(tractor: TractorLike, depths=None,
     C = CompactionProfile()
     C.z = z.copy()
     C.precompression_stress = S if S > 0.0 else math.nan
+    C.strength_source = source
+    C.soil_strength = soil
     C.concentration = v
     for k, side in enumerate(("front", "rear")):
         sig = np.empty(nz)
