@@ -7,7 +7,7 @@
 const SI = { kg: 1, lb: 0.45359237, m: 1, in: 0.0254, cm: 0.01, bar: 1e5,
   psi: 4.4482216152605 / (0.0254 * 0.0254), kN: 1000, lbf: 4.4482216152605,
   kPa: 1000, 'km/h': 1 / 3.6, mph: 0.44704, '%': 0.01, '': 1, ft: 0.3048,
-  'L/ha': 1e-7, 'gal/ac': 3.785411784e-3 / 4046.8564224, 'L/h': 1e-3 / 3600, 'gal/h': 3.785411784e-3 / 3600 };
+  'g/cm3': 1000, 'L/ha': 1e-7, 'gal/ac': 3.785411784e-3 / 4046.8564224, 'L/h': 1e-3 / 3600, 'gal/h': 3.785411784e-3 / 3600 };
 
 /* The form: id, label, where the value goes (section and key of the tractor
  * file, or soil / job / ballast), metric and imperial unit, preset field. */
@@ -53,6 +53,13 @@ const FIELDS = [
     help: 'The soil strength (precompression stress), e.g. 80 kPa: the advice keeps the stress at 0.5 m within it, and the compaction risk per depth is stress / strength.' },
   { id: 'fuel_width', box: 'ballast', key: 'working_width', label: 'Working width, for the fuel per hectare (blank: none)', u: ['m', 'ft'] },
   { id: 'fuel_speed', box: 'ballast', key: 'fuel_speed', label: 'Travel speed for the fuel (blank: fastest gear at full throttle)', u: ['km/h', 'mph'] },
+  // the soil the strength of the compaction risk is estimated from (dbw_update's texture, bulk_density, water_content)
+  { id: 'texture', box: 'strength', key: 'texture', label: 'Soil texture', select: [], def: 'medium',
+    help: 'The texture class of the European (FAO) classification, from the clay (finer than 2 \u00b5m) and sand (coarser than 50 \u00b5m) content of the soil.' },
+  { id: 'bulk_density', box: 'strength', key: 'bulk_density', label: 'Dry bulk density', u: ['g/cm3', 'g/cm3'], def: 1400,
+    help: 'The dry soil\u2019s mass per volume: typically 1.2 (freshly tilled) to 1.6 g/cm3 (compacted), about 1.4 g/cm3 in an arable topsoil.' },
+  { id: 'water_content', box: 'strength', key: 'water_content', label: 'Water content', u: ['%', '%'], def: 0.18,
+    help: 'Gravimetric: the mass of water per mass of dry soil, e.g. 10 % (dry) to 30 % (wet) in a loam.' },
 ];
 /* library keys (of errors) to fields */
 const KEYMAP = { W: 'mass', mass: 'mass', K_M: 'front_share', front_axle_share: 'front_share',
@@ -62,7 +69,12 @@ const KEYMAP = { W: 'mass', mass: 'mass', K_M: 'front_share', front_axle_share: 
   CI: 'ci', F_DP: 'pull', pull: 'pull', width: 'imp_width', tools: 'imp_width', depth: 'imp_depth',
   speed: 'speed', front_carrier: 'front_carrier', rear_ballast: 'rear_ballast', max_mass: 'max_mass',
   min_front_share: 'min_front_share', tyre_table_front: 'table_f', tyre_table_rear: 'table_r',
-  max_subsoil_stress: 'max_sigma', tyre_contact: 'tyre_contact', working_width: 'fuel_width', fuel_speed: 'fuel_speed' };
+  max_subsoil_stress: 'max_sigma', texture: 'texture', bulk_density: 'bulk_density', water_content: 'water_content', tyre_contact: 'tyre_contact', working_width: 'fuel_width', fuel_speed: 'fuel_speed' };
+/* how the form shows the library's texture classes (drawbar_texture_eu_name) */
+const TEXTURE_TEXT = { coarse: 'coarse \u2013 sandy (clay under 18 %, sand over 65 %)',
+  medium: 'medium \u2013 loamy (clay under 35 %, sand 15 % or more)',
+  'medium fine': 'medium fine \u2013 silty (clay under 35 %, sand under 15 %)',
+  fine: 'fine \u2013 clayey (clay 35 to 60 %)', 'very fine': 'very fine \u2013 heavy clay (clay 60 % or more)' };
 /* how the form shows the library's tyre contacts (drawbar_tyre_contact_name) */
 const CONTACT_TEXT = { keller: 'Keller (2005), default', wong: 'Wong flat (former)' };
 /* how the form shows the library's tyre models (drawbar_wheel_model_name) */
@@ -78,6 +90,8 @@ const TRADE_N = 11;
 const $ = (id) => document.getElementById(id);
 const imperial = () => document.querySelector('input[name=units]:checked').value === 'imperial';
 const unitOf = (f) => f.u ? f.u[imperial() ? 1 : 0] : '';
+/* the soil strength of the compaction risk: given (the subsoil stress limit) or estimated from the soil */
+const estimating = () => document.querySelector('input[name=strength]:checked').value === 'estimate';
 
 /* a display number: up to 6 significant digits, no trailing zeros */
 function fmt(v, digits = 6) {
@@ -148,6 +162,7 @@ function setSI(f, v) {
 
 function showUnits() {
   for (const f of FIELDS) if (f.u) $(f.id + '-unit').textContent = unitOf(f);
+  $('strength_given-unit').textContent = unitOf(FIELDS.find((f) => f.id === 'max_sigma'));
 }
 
 /* the text the library reads for a field: the exact SI value of a preset,
@@ -158,7 +173,7 @@ function valueText(f) {
   if (f.select || f.text || t === '') return t;
   if (el.dataset.si !== undefined && t === el.dataset.shown) {
     const siUnit = { kg: 'kg', lb: 'kg', '%': '', m: 'm', in: 'm', cm: 'm', bar: 'Pa', psi: 'Pa',
-      kN: 'N', lbf: 'N', kPa: 'Pa', 'km/h': 'm/s', mph: 'm/s', ft: 'm' }[unitOf(f)];
+      kN: 'N', lbf: 'N', kPa: 'Pa', 'km/h': 'm/s', mph: 'm/s', ft: 'm', 'g/cm3': 'kg/m3' }[unitOf(f)];
     return el.dataset.si + (siUnit ? ' ' + siUnit : '');
   }
   const q = /[A-Za-z%]$/.test(t) ? t : t + ' ' + unitOf(f);
@@ -216,6 +231,8 @@ function clearMessages() {
     $(f.id + '-msg').textContent = '';
     $(f.id).removeAttribute('aria-invalid');
   }
+  $('strength_given-msg').textContent = '';
+  $('strength_given').removeAttribute('aria-invalid');
   $('status').textContent = '';
   $('status').className = '';
 }
@@ -223,7 +240,7 @@ function clearMessages() {
 /* A library message as the form shows it beside field id: without the
  * tractor file's line and key (the field's label is beside it), a missing
  * value as a request for one, the valid range in the field's unit. */
-const SI_OF = { kg: 'kg', lb: 'kg', '%': '', m: 'm', in: 'm', cm: 'm', ft: 'm', bar: 'Pa', psi: 'Pa', kPa: 'Pa', kN: 'N', lbf: 'N', 'km/h': 'm/s', mph: 'm/s' };
+const SI_OF = { kg: 'kg', lb: 'kg', '%': '', m: 'm', in: 'm', cm: 'm', ft: 'm', bar: 'Pa', psi: 'Pa', kPa: 'Pa', kN: 'N', lbf: 'N', 'km/h': 'm/s', mph: 'm/s', 'g/cm3': 'kg/m^3' };
 function plainMessage(id, e) {
   const f = FIELDS.find((x) => x.id === id);
   let m = e.message.replace(/^(?:--set|[a-z_]+:\d+): /, '');
@@ -234,9 +251,11 @@ function plainMessage(id, e) {
   m = m.replace(/ is not a number \(expected [^)]*\)$/, ' is not a number: enter one in ' + u + ' (with a decimal point, e.g. 2.5)');
   m = m.replace(/ \(= [^)]*\)/, '');
   m = m.replace(/\(\|F_DP\| < 10 W = ([^,]+), W = ([^)]+)\)(.*) below W$/, '(at most $1, the tractor\u2019s weight being $2)$3 below the weight');
-  return m.replace(/allowed ([[(])([-+\d.e]+), ([-+\d.e]+)([\])])(?: ([A-Za-z]+))?/, (all, a, lo, hi, b, unit) => {
+  const v = (x) => fmt(Number(x) / SI[u], 4) + (u === '%' ? ' %' : ' ' + u);
+  // the value refused, "'1900' kg/m^3 is out of range", in the field's unit too
+  m = m.replace(/^'([-+\d.e]+)'(?: ([A-Za-z]+(?:\/[A-Za-z]+\^?\d?)?))? is /, (all, x, unit) => (unit || '') === SI_OF[u] ? v(x) + ' is ' : all);
+  return m.replace(/allowed ([[(])([-+\d.e]+), ([-+\d.e]+)([\])])(?: ([A-Za-z]+(?:\/[A-Za-z]+\^?\d?)?))?/, (all, a, lo, hi, b, unit) => {
     if ((unit || '') !== SI_OF[u]) return all;
-    const v = (x) => fmt(Number(x) / SI[u], 4) + (u === '%' ? ' %' : ' ' + u);
     return 'allowed: ' + (a === '(' ? 'above ' : 'from ') + v(lo) + (b === ')' ? ' and below ' : ' and up to ') + v(hi);
   });
 }
@@ -288,8 +307,12 @@ function update() {
   const args = [tf.text, $('soil').value, valueText(ciField),
     valueText(FIELDS.find((f) => f.id === 'pull')), isImp ? implementFile() : '',
     valueText(FIELDS.find((f) => f.id === 'speed'))];
-  const json = lib.update(...args, 51, engineOf, valueText(FIELDS.find((f) => f.id === 'fuel_width')),
-    valueText(FIELDS.find((f) => f.id === 'fuel_speed')));
+  const fv = (id) => valueText(FIELDS.find((f) => f.id === id));
+  $('strength-given-f').hidden = estimating();
+  $('strength-fields').hidden = !estimating();
+  if (document.activeElement !== $('strength_given')) $('strength_given').value = $('max_sigma').value;
+  const json = lib.update(...args, 51, engineOf, fv('fuel_width'), fv('fuel_speed'),
+    estimating() ? $('texture').value : '', fv('bulk_density'), fv('water_content'));
   const ta = performance.now();
   // the trade-off (TRADE_N options of each kind, as `drawbar ballast
   // --plot`): computed again only when the library's inputs change
@@ -301,6 +324,9 @@ function update() {
   last = r;
   if (r.error) showError(r.error, tf);
   if (r.fuel_error) showError(r.fuel_error, tf);
+  if (r.strength_error) showError(r.strength_error, tf);
+  // the soil strength given here is the limit's field: its message here too
+  if ($('max_sigma-msg').textContent) fieldMessage('strength_given', $('max_sigma-msg').textContent);
   render(r);
   saveState();
   const t2 = performance.now();
@@ -331,6 +357,7 @@ function render(r) {
   renderPoint(r);
   renderBallast(r);
   renderPressure(r);
+  renderStrength(r);
   renderCompaction(r);
   drawTradeoff(r);
 }
@@ -535,6 +562,22 @@ const depthU = () => imperial() ? 'in' : 'm';
 const Z = (z) => fmt(z / SI[depthU()], 3);
 const over = (q) => q !== null && q > 1;
 
+/* Under the soil strength's choice: the estimate and where it comes from,
+ * or why there is none (r.strength from dbw_update's read_strength). */
+const SOURCE = 'Saffih-Hdadi et al. (2009, Soil & Tillage Research 105, 96\u2013103)';
+function renderStrength(r) {
+  const el = $('strength-note'), st = r.strength;
+  if (!estimating()) {
+    el.textContent = '';
+    return;
+  }
+  if (r.strength_error) { el.innerHTML = 'No estimate: correct the soil\u2019s value marked in red.'; return; }
+  if (!st || st.source !== 'estimate') { el.innerHTML = ''; return; }
+  el.innerHTML = 'Estimated soil strength <strong id="strength-value" data-v="' + st.sigma_pc + '">' + S(st.sigma_pc, 0) + '</strong> for a ' + st.texture +
+    ' soil of ' + fmt(st.bulk_density / SI['g/cm3'], 4) + ' g/cm3 at ' + fmt(100 * st.water_content, 4) + ' % water, by the relation of ' + SOURCE +
+    ' for surface layers (a topsoil relation: deeper, an assumption). It is the strength of the compaction risk only; the advice keeps the subsoil stress limit of the ballast options.';
+}
+
 /* The table: a row per depth, for a front and a rear wheel each option's
  * stress (its inflation pressure in the head), above the soil's strength
  * marked. */
@@ -578,10 +621,14 @@ function compactionNotes(r, opts, lim) {
       const none = p.o.axle.every((a) => !a.ratio.some(over));
       return '<li data-option="' + p.id + '">' + p.what + ': ' + (none ? 'no depth at risk' : deep.join(', ')) + '</li>';
     });
-    h = '<div id="cp-risk"><p>Compaction risk, the stress above the soil strength (precompression stress) of ' + S(lim, 0) + ' (* in the table, shaded in the figure), from ' +
-      Z(c.z[0]) + ' ' + depthU() + ' down to:</p><ul>' + parts.join('') + '</ul></div>';
+    const est = r.strength && r.strength.source === 'estimate';
+    h = '<div id="cp-risk"><p>Compaction risk, the stress above the soil strength (precompression stress) of ' + S(lim, 0) +
+      (est ? ' <span id="cp-source">(estimated for a ' + r.strength.texture + ' soil after ' + SOURCE + ', a relation for surface layers)</span>' : '') +
+      ' (* in the table, shaded in the figure), from ' + Z(c.z[0]) + ' ' + depthU() + ' down to:</p><ul>' + parts.join('') + '</ul></div>';
+  } else if (estimating()) {
+    h = '<p id="cp-risk">No risk shown: the soil strength could not be estimated from the soil\u2019s values (see the message beside them).</p>';
   } else {
-    h = '<p id="cp-risk">Give the soil strength (precompression stress), e.g. 80 kPa, as the subsoil stress limit in the ballast options to see the risk: a depth where the stress is above it is at risk of compaction.</p>';
+    h = '<p id="cp-risk">Give the soil strength (precompression stress), e.g. 80 kPa, above the table (the same as the subsoil stress limit in the ballast options), or estimate it from the soil, to see the risk: a depth where the stress is above it is at risk of compaction.</p>';
   }
   return h + '<p class="caveat">Vertical stress below the centre of one wheel carrying its share of the weight standing still, at the inflation pressure shown (footprint after Keller 2005, spread with depth after Söhne, concentration factor ' + c.concentration + '; the pulling forces of the wheel left out); risk = stress / soil strength, above 1 at risk (doc/model.md (S.9)). The ' +
     Z(r.ballast_options.stress_depth) + ' ' + depthU() + ' row is the subsoil stress of the ballast and tyre-pressure tables.</p>';
@@ -606,7 +653,7 @@ function drawProfile(r) {
     s += '<rect x="' + X(lim) + '" y="' + cf.T + '" width="' + Math.max(0, cf.W - cf.R - X(lim)) + '" height="' + (cf.H - cf.B - cf.T) + '" fill="#fbe3e0"/>';
     s += '<line class="strength" data-v="' + lim + '" x1="' + X(lim) + '" x2="' + X(lim) + '" y1="' + cf.T + '" y2="' + (cf.H - cf.B) + '" stroke="#8b1a10" stroke-width="2"/>';
     const right = X(lim) > cf.L + 0.6 * (cf.W - cf.L - cf.R); // the label left of a line far right
-    s += '<text x="' + (X(lim) + (right ? -4 : 4)) + '" y="' + (cf.H - cf.B - 6) + '" text-anchor="' + (right ? 'end' : 'start') + '" fill="#8b1a10">soil strength ' + S(lim, 0) + '</text>';
+    s += '<text x="' + (X(lim) + (right ? -4 : 4)) + '" y="' + (cf.H - cf.B - 6) + '" text-anchor="' + (right ? 'end' : 'start') + '" fill="#8b1a10">soil strength ' + S(lim, 0) + (r.strength && r.strength.source === 'estimate' ? ' (estimated)' : '') + '</text>';
   }
   for (const p of opts) AXLES.forEach(([a, col], k) => {
     const ax = p.o.axle[k], pts = c.z.map((z, i) => [z, ax.sigma[i], ax.ratio[i]]).filter((q) => q[1] !== null);
@@ -735,6 +782,7 @@ function saveState() {
   q.set('units', imperial() ? 'imperial' : 'metric');
   q.set('engine', engineOf);
   for (const id of ['preset', 'soil', 'job']) q.set(id, $(id).value);
+  q.set('strength', estimating() ? 'estimate' : 'given');
   for (const f of FIELDS) {
     const el = $(f.id);
     if (el.dataset.si !== undefined && el.value.trim() === el.dataset.shown) q.set(f.id, '=' + el.dataset.si);
@@ -749,6 +797,7 @@ function loadState() {
   if (q.get('units') === 'imperial') document.querySelector('input[value=imperial]').checked = true;
   showUnits();
   for (const id of ['preset', 'soil', 'job']) if (q.has(id)) $(id).value = q.get(id);
+  if (q.get('strength') === 'estimate') document.querySelector('input[name=strength][value=estimate]').checked = true;
   engineOf = q.has('engine') ? q.get('engine') : $('preset').value;
   for (const f of FIELDS) {
     if (!q.has(f.id)) continue;
@@ -788,12 +837,13 @@ function switchUnits() {
 
 DrawbarModule().then((m) => {
   const sig = ['string', 'string', 'string', 'string', 'string', 'string', 'number'];
-  lib = { update: m.cwrap('dbw_update', 'string', sig.concat(['string', 'string', 'string'])),
+  lib = { update: m.cwrap('dbw_update', 'string', sig.concat(['string', 'string', 'string', 'string', 'string', 'string'])),
     tradeoff: m.cwrap('dbw_tradeoff', 'string', sig) };
   presets = JSON.parse(m.ccall('dbw_presets', 'string', [], []));
   $('version').textContent = presets.version;
   FIELDS.find((f) => f.id === 'wheel_model').select = presets.wheel_models.map((w) => [w, MODEL_TEXT[w] || w]);
   FIELDS.find((f) => f.id === 'tyre_contact').select = presets.tyre_contacts.map((c) => [c, CONTACT_TEXT[c] || c]);
+  FIELDS.find((f) => f.id === 'texture').select = presets.textures_eu.map((t) => [t, TEXTURE_TEXT[t] || t]);
   buildForm();
   const ps = $('preset');
   ps.add(new Option('(own values)', ''));
@@ -801,6 +851,7 @@ DrawbarModule().then((m) => {
   for (const s of presets.soils) $('soil').add(new Option(s.name + ' – ' + s.description, s.name));
   for (const k of Object.keys(DRAWBAR_IMPLEMENTS)) $('job').add(new Option('implement: ' + k.replace(/-/g, ' '), k));
   showUnits();
+  for (const f of FIELDS) if (f.box === 'strength') setSI(f, f.def);
   if (!loadState()) {
     ps.value = 'standard';
     for (const f of FIELDS) if (f.def !== undefined) setSI(f, f.def);
@@ -810,6 +861,13 @@ DrawbarModule().then((m) => {
   $('soil').addEventListener('change', schedule);
   $('job').addEventListener('change', () => { implementDefaults(); schedule(); });
   document.querySelectorAll('input[name=units]').forEach((r) => r.addEventListener('change', switchUnits));
+  document.querySelectorAll('input[name=strength]').forEach((r) => r.addEventListener('change', schedule));
+  // the soil strength known: the subsoil stress limit's field, typed here
+  $('strength_given').addEventListener('input', () => {
+    $('max_sigma').value = $('strength_given').value;
+    delete $('max_sigma').dataset.si;
+    schedule();
+  });
   $('csv').addEventListener('click', downloadCSV);
   window.addEventListener('resize', () => { chartWidths = {}; if (last) { drawChart(last); drawTradeoff(last); drawProfile(last); } });
   update();

@@ -9,7 +9,8 @@
  * option's fuel per hectare (drawbar_field_best_fuel, with the engine and
  * gearbox of a tractor preset as drawbar_engine_load gives them), and the
  * compaction risk per depth below the wheels of the current and the
- * advised tractors (drawbar_axle_compaction_profile).
+ * advised tractors (drawbar_axle_compaction_profile), against the soil's
+ * strength given or estimated from the soil (drawbar_precompression_stress).
  *
  * A front end keeps state of its own: the one output buffer below and the
  * last wheels' compaction profiles (the page is single-threaded; the
@@ -170,6 +171,11 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_presets(void)
         put(k ? "," : "");
         put_str(drawbar_tyre_contact_name(k));
     }
+    put("],\"textures_eu\":[");
+    for (int k = DRAWBAR_TEXTURE_EU_COARSE; k <= DRAWBAR_TEXTURE_EU_VERY_FINE; k++) {
+        put(k > DRAWBAR_TEXTURE_EU_COARSE ? "," : "");
+        put_str(drawbar_texture_eu_name(k));
+    }
     put("]}");
     return out;
 }
@@ -187,6 +193,9 @@ typedef struct {
     drawbar_field_spec fspec;
     int have_engine, fuel_on;
     drawbar_error no_engine;
+    /* the soil's strength of the compaction risk, Pa (0: none): the
+     * ballast options' stress limit, or estimated from the soil */
+    double sigma_pc;
 } inputs;
 
 /* The soil: a preset, its cone index replaced when ci is not empty (the
@@ -433,10 +442,52 @@ static int pressure_advice(drawbar_solver *ws, inputs *in,
 
 /* ---- the compaction risk per depth (doc/model.md (S.9)) -------------- */
 
+/* The soil's strength of the risk into in->sigma_pc: with texture ""
+ * the ballast options' stress limit (given by the user); else estimated
+ * from the texture class's name, the dry bulk density ("1.4 g/cm3") and
+ * the gravimetric water content ("18 %") by drawbar_precompression_stress
+ * (Saffih-Hdadi et al. 2009).  Writes "strength":{"source", ...}; on a bad
+ * input "strength_error" (the library's key and message) and no strength. */
+static void read_strength(const char *texture, const char *rho, const char *w,
+                          inputs *in)
+{
+    in->sigma_pc = in->bo.stress.sigma_max;
+    if (!texture || !*texture) {
+        put("\"strength\":{\"source\":\"given\",");
+        put_num("sigma_pc", in->sigma_pc);
+        used--;
+        put("},");
+        return;
+    }
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    double rho_d = NAN, wc = NAN, pc = NAN;
+    int cls = drawbar_texture_eu_index(texture);
+    int rc = drawbar_quantity_parse(rho, "density", &rho_d, &e);
+    if (rc)
+        snprintf(e.key, sizeof e.key, "bulk_density");
+    if (!rc && (rc = drawbar_quantity_parse(w, "ratio", &wc, &e)) != 0)
+        snprintf(e.key, sizeof e.key, "water_content");
+    if (!rc)
+        rc = drawbar_precompression_stress(cls, rho_d, wc, &pc, &e);
+    in->sigma_pc = rc ? 0.0 : pc;
+    if (rc) {
+        put_error_as("strength_error", "strength", &e);
+        return;
+    }
+    put("\"strength\":{\"source\":\"estimate\",\"texture\":");
+    put_str(drawbar_texture_eu_name(cls));
+    put(",");
+    put_num("bulk_density", rho_d);
+    put_num("water_content", wc);
+    put_num("sigma_pc", pc);
+    used--;
+    put("},");
+}
+
 /* One option's profile below one front and one rear wheel at their static
  * loads, at the nz depths z: drawbar_axle_compaction_profile (t; ref the
  * tractor as given, NULL: t itself) with the advice's tyre tables,
- * concentration factor and stress limit as the soil's precompression
+ * concentration factor and in->sigma_pc as the soil's precompression
  * stress.  {"name", "mass" (ballast added, kg), "axle":[{"status", the
  * contact's "F" N, "p_i" and "p_r" Pa, "b" and "d" m, "sigma" Pa and
  * "ratio" per depth (null: not known), "message" when not computable}]} */
@@ -465,7 +516,7 @@ static const wheel_profile *wheel_profile_get(const inputs *in,
                                               const double *z, int nz)
 {
     const drawbar_tyre_load_table *tb = &in->bo.tyre_table[k];
-    double v = in->bo.stress.v, pc = in->bo.stress.sigma_max;
+    double v = in->bo.stress.v, pc = in->sigma_pc;
     drawbar_contact_input ci = {NAN, NAN, NAN, NAN, NAN};
     if (drawbar_axle_contact_input(t, ref, k, tb, 0.0, &ci, NULL) != DRAWBAR_EINVAL)
         for (int i = 0; i < profile_cached; i++) {
@@ -521,7 +572,7 @@ static void put_profile(const char *name, double mass, const inputs *in,
 /* "compaction": the profiles per depth of the current tractor, the advised
  * tyre pressures (pr->best_tractor; pr NULL: no pressure advice) and each
  * useful ballast move of r, at the library's default depths ("z", m),
- * with the limit as the soil's strength ("sigma_pc", Pa; 0: none). */
+ * with in->sigma_pc as the soil's strength ("sigma_pc", Pa; 0: none). */
 static void compaction(const inputs *in, const drawbar_ballast_result *r,
                        const drawbar_tyre_pressure_result *pr)
 {
@@ -529,7 +580,7 @@ static void compaction(const inputs *in, const drawbar_ballast_result *r,
     int nz = drawbar_compaction_depths_default(z, DRAWBAR_COMPACTION_DEPTHS);
     put("\"compaction\":{");
     put_array("z", z, nz);
-    put_num("sigma_pc", in->bo.stress.sigma_max);
+    put_num("sigma_pc", in->sigma_pc);
     put_num("concentration", in->bo.stress.v);
     put("\"options\":[");
     static const int shown[] = {DRAWBAR_OPTION_CURRENT, DRAWBAR_OPTION_PRESSURE,
@@ -659,7 +710,10 @@ static const char *out_of_memory(void)
  * an implement file's text, speed its travel speed ("7 km/h"); engine: the
  * tractor preset whose engine and gearbox give the fuel ("" = none),
  * width: the working width for L/ha ("" = none), fuel_speed: the imposed
- * travel speed of the fuel ("" = full throttle).  The JSON holds an
+ * travel speed of the fuel ("" = full throttle); texture, bulk_density,
+ * water_content: the soil the strength of the compaction risk is estimated
+ * from (texture "" = the ballast options' stress limit is the strength,
+ * read_strength).  The JSON holds an
  * "error" (where: tractor, soil, pull, ...; line, key, message) or the
  * curve, its sweet spot and limit, the working point, the ballast and the
  * tyre-pressure advice and each option's fuel ("fuel"; a bad width or
@@ -669,7 +723,9 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
                                             const char *ci, const char *pull,
                                             const char *implement, const char *speed,
                                             int npoints, const char *engine,
-                                            const char *width, const char *fuel_speed)
+                                            const char *width, const char *fuel_speed,
+                                            const char *texture, const char *bulk_density,
+                                            const char *water_content)
 {
     static inputs in;
     drawbar_error e = DRAWBAR_ERROR_INIT;
@@ -684,6 +740,8 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
     drawbar_error fe = DRAWBAR_ERROR_INIT;
     if (!where && read_fuel(engine, width, fuel_speed, &in, &fe))
         put_error_as("fuel_error", "fuel", &fe);
+    if (!where)
+        read_strength(texture, bulk_density, water_content, &in);
     drawbar_solver *ws = drawbar_solver_alloc(NULL);
     if (!ws)
         return out_of_memory();
