@@ -198,6 +198,8 @@ function tractorFile() {
     lines.push('[' + sec + ']'); fld.push(null);
     for (const f of FIELDS) {
       if (f.sec !== sec) continue;
+      // estimated, the soil's strength replaces the limit typed (dbw_update)
+      if (f.id === 'max_sigma' && estimating()) continue;
       const v = valueText(f);
       if (v === '') continue;
       lines.push(f.key + ' = ' + v); fld.push(f.id);
@@ -304,20 +306,23 @@ function update() {
   const tf = tractorFile();
   const isImp = job !== 'pull';
   const ciField = FIELDS.find((f) => f.id === 'ci');
-  const args = [tf.text, $('soil').value, valueText(ciField),
-    valueText(FIELDS.find((f) => f.id === 'pull')), isImp ? implementFile() : '',
-    valueText(FIELDS.find((f) => f.id === 'speed'))];
   const fv = (id) => valueText(FIELDS.find((f) => f.id === id));
-  $('strength-given-f').hidden = estimating();
-  $('strength-fields').hidden = !estimating();
+  const args = [tf.text, $('soil').value, valueText(ciField),
+    fv('pull'), isImp ? implementFile() : '', fv('speed')];
+  // the soil's strength: given (the limit's field, typed in either place)
+  // or estimated from the soil, then it is the limit too (dbw_update)
+  const est = estimating(), soilArgs = [est ? $('texture').value : '', fv('bulk_density'), fv('water_content')];
+  $('strength-given-f').hidden = est;
+  $('strength-fields').hidden = !est;
+  $('max_sigma').disabled = est;
+  $('max_sigma-help').textContent = est ? 'Now the soil strength estimated from the soil in the compaction section (shown there).' : FIELDS.find((f) => f.id === 'max_sigma').help;
   if (document.activeElement !== $('strength_given')) $('strength_given').value = $('max_sigma').value;
-  const json = lib.update(...args, 51, engineOf, fv('fuel_width'), fv('fuel_speed'),
-    estimating() ? $('texture').value : '', fv('bulk_density'), fv('water_content'));
+  const json = lib.update(...args, 51, engineOf, fv('fuel_width'), fv('fuel_speed'), ...soilArgs);
   const ta = performance.now();
   // the trade-off (TRADE_N options of each kind, as `drawbar ballast
   // --plot`): computed again only when the library's inputs change
-  const key = JSON.stringify(args);
-  if (key !== tradeKey) { trade = JSON.parse(lib.tradeoff(...args, TRADE_N)); tradeKey = key; }
+  const key = JSON.stringify(args.concat(soilArgs));
+  if (key !== tradeKey) { trade = JSON.parse(lib.tradeoff(...args, TRADE_N, ...soilArgs)); tradeKey = key; }
   const t1 = performance.now();
   const r = JSON.parse(json);
   r.tradeoff = trade;
@@ -575,7 +580,7 @@ function renderStrength(r) {
   if (!st || st.source !== 'estimate') { el.innerHTML = ''; return; }
   el.innerHTML = 'Estimated soil strength <strong id="strength-value" data-v="' + st.sigma_pc + '">' + S(st.sigma_pc, 0) + '</strong> for a ' + st.texture +
     ' soil of ' + fmt(st.bulk_density / SI['g/cm3'], 4) + ' g/cm3 at ' + fmt(100 * st.water_content, 4) + ' % water, by the relation of ' + SOURCE +
-    ' for surface layers (a topsoil relation: deeper, an assumption). It is the strength of the compaction risk only; the advice keeps the subsoil stress limit of the ballast options.';
+    ' for surface layers (a topsoil relation: deeper, an assumption). It is the soil strength of the whole page: the strength of the risk per depth and, in place of the one in the ballast options, the subsoil stress limit of the ballast and tyre-pressure advice.';
 }
 
 /* The table: a row per depth, for a front and a rear wheel each option's
@@ -838,7 +843,7 @@ function switchUnits() {
 DrawbarModule().then((m) => {
   const sig = ['string', 'string', 'string', 'string', 'string', 'string', 'number'];
   lib = { update: m.cwrap('dbw_update', 'string', sig.concat(['string', 'string', 'string', 'string', 'string', 'string'])),
-    tradeoff: m.cwrap('dbw_tradeoff', 'string', sig) };
+    tradeoff: m.cwrap('dbw_tradeoff', 'string', sig.concat(['string', 'string', 'string'])) };
   presets = JSON.parse(m.ccall('dbw_presets', 'string', [], []));
   $('version').textContent = presets.version;
   FIELDS.find((f) => f.id === 'wheel_model').select = presets.wheel_models.map((w) => [w, MODEL_TEXT[w] || w]);

@@ -193,10 +193,67 @@ typedef struct {
     drawbar_field_spec fspec;
     int have_engine, fuel_on;
     drawbar_error no_engine;
-    /* the soil's strength of the compaction risk, Pa (0: none): the
-     * ballast options' stress limit, or estimated from the soil */
-    double sigma_pc;
+    /* the soil's strength from the soil (read_strength): estimated when
+     * asked for, est_rc its status (est_err: why it failed), cls the
+     * texture class, rho_d kg/m^3, w kg/kg, sigma_pc Pa */
+    int estimated, est_rc, cls;
+    double rho_d, w, sigma_pc;
+    drawbar_error est_err;
 } inputs;
+
+/* The soil's strength S from the soil, as `drawbar ballast --texture-eu
+ * CLASS --bulk-density D --water-content W` takes it: texture "" = not
+ * estimated (S is the ballast section's max_subsoil_stress, given by the
+ * user); else the class's name, the dry bulk density ("1.4 g/cm3") and the
+ * gravimetric water content ("18 %") give drawbar_precompression_stress
+ * (Saffih-Hdadi et al. 2009), which becomes the stress limit of the advice
+ * and the strength of the compaction risk (over the section's value).  A
+ * bad value leaves the section's limit and fills in->est_err (its key). */
+static void read_strength(const char *texture, const char *rho, const char *w,
+                          inputs *in)
+{
+    in->estimated = texture && *texture;
+    in->est_rc = DRAWBAR_OK;
+    in->est_err = (drawbar_error)DRAWBAR_ERROR_INIT;
+    if (!in->estimated)
+        return;
+    drawbar_error *e = &in->est_err;
+    in->cls = drawbar_texture_eu_index(texture);
+    int rc = drawbar_quantity_parse(rho, "density", &in->rho_d, e);
+    if (rc)
+        snprintf(e->key, sizeof e->key, "bulk_density");
+    if (!rc && (rc = drawbar_quantity_parse(w, "ratio", &in->w, e)) != 0)
+        snprintf(e->key, sizeof e->key, "water_content");
+    if (!rc)
+        rc = drawbar_precompression_stress(in->cls, in->rho_d, in->w, &in->sigma_pc, e);
+    in->est_rc = rc;
+    if (!rc)
+        in->bo.stress.sigma_max = in->po.stress.sigma_max = in->sigma_pc;
+}
+
+/* "strength": where S comes from ("given": the ballast section's limit;
+ * "estimate": its class, bulk density, water content and sigma_pc), or
+ * "strength_error" (the library's key and message). */
+static void put_strength(const inputs *in)
+{
+    if (in->estimated && in->est_rc) {
+        put_error_as("strength_error", "strength", &in->est_err);
+        return;
+    }
+    put("\"strength\":{\"source\":");
+    put_str(in->estimated ? "estimate" : "given");
+    put(",");
+    if (in->estimated) {
+        put("\"texture\":");
+        put_str(drawbar_texture_eu_name(in->cls));
+        put(",");
+        put_num("bulk_density", in->rho_d);
+        put_num("water_content", in->w);
+    }
+    put_num("sigma_pc", in->bo.stress.sigma_max);
+    used--;
+    put("},");
+}
 
 /* The soil: a preset, its cone index replaced when ci is not empty (the
  * library's --set reader: "CI=800kPa"). */
@@ -442,53 +499,11 @@ static int pressure_advice(drawbar_solver *ws, inputs *in,
 
 /* ---- the compaction risk per depth (doc/model.md (S.9)) -------------- */
 
-/* The soil's strength of the risk into in->sigma_pc: with texture ""
- * the ballast options' stress limit (given by the user); else estimated
- * from the texture class's name, the dry bulk density ("1.4 g/cm3") and
- * the gravimetric water content ("18 %") by drawbar_precompression_stress
- * (Saffih-Hdadi et al. 2009).  Writes "strength":{"source", ...}; on a bad
- * input "strength_error" (the library's key and message) and no strength. */
-static void read_strength(const char *texture, const char *rho, const char *w,
-                          inputs *in)
-{
-    in->sigma_pc = in->bo.stress.sigma_max;
-    if (!texture || !*texture) {
-        put("\"strength\":{\"source\":\"given\",");
-        put_num("sigma_pc", in->sigma_pc);
-        used--;
-        put("},");
-        return;
-    }
-    drawbar_error e = DRAWBAR_ERROR_INIT;
-    double rho_d = NAN, wc = NAN, pc = NAN;
-    int cls = drawbar_texture_eu_index(texture);
-    int rc = drawbar_quantity_parse(rho, "density", &rho_d, &e);
-    if (rc)
-        snprintf(e.key, sizeof e.key, "bulk_density");
-    if (!rc && (rc = drawbar_quantity_parse(w, "ratio", &wc, &e)) != 0)
-        snprintf(e.key, sizeof e.key, "water_content");
-    if (!rc)
-        rc = drawbar_precompression_stress(cls, rho_d, wc, &pc, &e);
-    in->sigma_pc = rc ? 0.0 : pc;
-    if (rc) {
-        put_error_as("strength_error", "strength", &e);
-        return;
-    }
-    put("\"strength\":{\"source\":\"estimate\",\"texture\":");
-    put_str(drawbar_texture_eu_name(cls));
-    put(",");
-    put_num("bulk_density", rho_d);
-    put_num("water_content", wc);
-    put_num("sigma_pc", pc);
-    used--;
-    put("},");
-}
-
 /* One option's profile below one front and one rear wheel at their static
  * loads, at the nz depths z: drawbar_axle_compaction_profile (t; ref the
  * tractor as given, NULL: t itself) with the advice's tyre tables,
- * concentration factor and in->sigma_pc as the soil's precompression
- * stress.  {"name", "mass" (ballast added, kg), "axle":[{"status", the
+ * concentration factor and stress limit as the soil's precompression
+ * stress (given, or estimated: read_strength).  {"name", "mass" (ballast added, kg), "axle":[{"status", the
  * contact's "F" N, "p_i" and "p_r" Pa, "b" and "d" m, "sigma" Pa and
  * "ratio" per depth (null: not known), "message" when not computable}]} */
 /* One wheel's profile, as drawbar_axle_compaction_profile returns it. */
@@ -516,7 +531,7 @@ static const wheel_profile *wheel_profile_get(const inputs *in,
                                               const double *z, int nz)
 {
     const drawbar_tyre_load_table *tb = &in->bo.tyre_table[k];
-    double v = in->bo.stress.v, pc = in->sigma_pc;
+    double v = in->bo.stress.v, pc = in->bo.stress.sigma_max;
     drawbar_contact_input ci = {NAN, NAN, NAN, NAN, NAN};
     if (drawbar_axle_contact_input(t, ref, k, tb, 0.0, &ci, NULL) != DRAWBAR_EINVAL)
         for (int i = 0; i < profile_cached; i++) {
@@ -572,7 +587,7 @@ static void put_profile(const char *name, double mass, const inputs *in,
 /* "compaction": the profiles per depth of the current tractor, the advised
  * tyre pressures (pr->best_tractor; pr NULL: no pressure advice) and each
  * useful ballast move of r, at the library's default depths ("z", m),
- * with in->sigma_pc as the soil's strength ("sigma_pc", Pa; 0: none). */
+ * with the limit as the soil's strength ("sigma_pc", Pa; 0: none). */
 static void compaction(const inputs *in, const drawbar_ballast_result *r,
                        const drawbar_tyre_pressure_result *pr)
 {
@@ -580,7 +595,7 @@ static void compaction(const inputs *in, const drawbar_ballast_result *r,
     int nz = drawbar_compaction_depths_default(z, DRAWBAR_COMPACTION_DEPTHS);
     put("\"compaction\":{");
     put_array("z", z, nz);
-    put_num("sigma_pc", in->sigma_pc);
+    put_num("sigma_pc", in->bo.stress.sigma_max);
     put_num("concentration", in->bo.stress.v);
     put("\"options\":[");
     static const int shown[] = {DRAWBAR_OPTION_CURRENT, DRAWBAR_OPTION_PRESSURE,
@@ -665,10 +680,12 @@ static void curve(drawbar_solver *ws, inputs *in, int npoints)
 }
 
 /* The form's tractor, soil and job into *in (the job: the pull and the
- * ballast section's options); NULL, or where the error is (e filled). */
+ * ballast section's options, the soil's strength estimated from texture,
+ * rho and w: read_strength); NULL, or where the error is (e filled). */
 static const char *read_inputs(const char *tractor, const char *soil, const char *ci,
                                const char *pull, const char *implement,
-                               const char *speed, inputs *in, drawbar_error *e)
+                               const char *speed, const char *texture, const char *rho,
+                               const char *w, inputs *in, drawbar_error *e)
 {
     drawbar_tractor_file_init(&in->tf);
     if (drawbar_tractor_file_read_buffer(tractor, strlen(tractor), "tractor", &in->tf, e))
@@ -685,6 +702,7 @@ static const char *read_inputs(const char *tractor, const char *soil, const char
     }
     drawbar_ballast_file_options(in->tf.has_ballast ? &in->tf.ballast : NULL, &in->bo,
                                  &in->po);
+    read_strength(texture, rho, w, in);
     return NULL;
 }
 
@@ -711,9 +729,9 @@ static const char *out_of_memory(void)
  * tractor preset whose engine and gearbox give the fuel ("" = none),
  * width: the working width for L/ha ("" = none), fuel_speed: the imposed
  * travel speed of the fuel ("" = full throttle); texture, bulk_density,
- * water_content: the soil the strength of the compaction risk is estimated
- * from (texture "" = the ballast options' stress limit is the strength,
- * read_strength).  The JSON holds an
+ * water_content: the soil the soil's strength (the stress limit and the
+ * compaction risk's strength) is estimated from (texture "" = the ballast
+ * section's max_subsoil_stress, read_strength).  The JSON holds an
  * "error" (where: tractor, soil, pull, ...; line, key, message) or the
  * curve, its sweet spot and limit, the working point, the ballast and the
  * tyre-pressure advice and each option's fuel ("fuel"; a bad width or
@@ -730,7 +748,8 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
     static inputs in;
     drawbar_error e = DRAWBAR_ERROR_INIT;
     begin(&npoints, 51);
-    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, &in, &e);
+    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, texture,
+                                    bulk_density, water_content, &in, &e);
     if (where && strcmp(where, "pull") != 0) {
         put_error(where, &e);
         return finish();
@@ -741,7 +760,7 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
     if (!where && read_fuel(engine, width, fuel_speed, &in, &fe))
         put_error_as("fuel_error", "fuel", &fe);
     if (!where)
-        read_strength(texture, bulk_density, water_content, &in);
+        put_strength(&in);
     drawbar_solver *ws = drawbar_solver_alloc(NULL);
     if (!ws)
         return out_of_memory();
@@ -766,7 +785,9 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
  * The traction / compaction trade-off of `drawbar ballast --plot`: the
  * inputs as dbw_update's, the options as its ballast and tyre-pressure
  * advice (the ballast section: stress depth, concentration, limit, tyre
- * tables); n (2..201) options of each kind by drawbar_ballast_tradeoff.
+ * tables; the soil's strength given or estimated as dbw_update's: texture,
+ * bulk_density, water_content); n (2..201) options of each kind by
+ * drawbar_ballast_tradeoff.
  * The JSON: "status" and "points" (kind 0 front ballast, 1 rear ballast,
  * 2 both tyre pressures; mass kg, p Pa, status, eta_T, sigma Pa), or an
  * "error" as dbw_update's.
@@ -774,13 +795,16 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
 EMSCRIPTEN_KEEPALIVE const char *dbw_tradeoff(const char *tractor, const char *soil,
                                               const char *ci, const char *pull,
                                               const char *implement, const char *speed,
-                                              int n)
+                                              int n, const char *texture,
+                                              const char *bulk_density,
+                                              const char *water_content)
 {
     static inputs in;
     static drawbar_tradeoff_point pts[3 * CURVE_MAX];
     drawbar_error e = DRAWBAR_ERROR_INIT;
     begin(&n, 11);
-    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, &in, &e);
+    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, texture,
+                                    bulk_density, water_content, &in, &e);
     if (where) {
         put_error(where, &e);
         return finish();
