@@ -19,6 +19,8 @@ fs.mkdirSync(art, { recursive: true });
 let failures = 0;
 const ok = (cond, what) => { console.log((cond ? 'ok   ' : 'FAIL ') + what); if (!cond) failures++; };
 const rel = (a, b) => Math.abs(a - b) / Math.max(Math.abs(b), 1e-300);
+// a number as the page shows a range's end (up to 4 significant digits)
+const fmtNum = (v) => String(Number(v.toPrecision(4)));
 const cli = (...args) => execFileSync(exe, args, { encoding: 'utf8' });
 const csv = (text) => {
   const [h, ...rows] = text.trim().split('\n');
@@ -70,7 +72,7 @@ const profileDepths = () => page.$$eval('#cp-table tr[data-z]', (trs) => trs.map
  * `drawbar ballast` with cliArgs: its 0.5 m row is the CLI's one-depth
  * stress of each option (text and CSV), it falls with depth, and with a
  * limit the risk is stress / limit, marked above 1 as the CLI stars it. */
-async function checkProfile(label, cliArgs) {
+async function checkProfile(label, cliArgs, strength) {
   const args = ['ballast', '--tractor', 'standard', '--soil', 'lete-sand', '--pull', '27.5kN', ...cliArgs];
   const out = cli(...args), ctext = cli(...args, '--format', 'csv').trim(), rows = csv(ctext);
   const names = ctext.split('\n').slice(1).map((l) => l.split(',')[0]);
@@ -120,10 +122,11 @@ async function checkProfile(label, cliArgs) {
   const pb = [await dv('#p-best-front'), await dv('#p-best-rear')];
   ['front', 'rear'].forEach((a, k) => ok(pb[k] < 1.6e5 && z.every((_, i) => c('pressure', a, i).v < c('current', a, i).v),
     `${label}: ${a} wheel at the advised ${(pb[k] / 1e5).toFixed(2)} bar (current 1.60 bar): less stress at every depth`));
-  if (ballast === 'rear') ok(z.every((_, i) => c('rear', 'front', i).v === c('current', 'front', i).v && c('rear', 'rear', i).v > c('current', 'rear', i).v),
-    `${label}: rear ballast at the rear axle: the front wheel's profile unchanged, the rear wheel's higher at every depth`);
+  if (ballast === 'rear') ok(z.every((_, i) => rel(c('rear', 'front', i).v, c('current', 'front', i).v) < 1e-12 && c('rear', 'rear', i).v > c('current', 'rear', i).v),
+    `${label}: rear ballast at the rear axle: the front wheel's profile unchanged (to rounding: its load is (1 - K_M) W of the ballasted tractor, equal to ~1e-16), the rear wheel's higher at every depth`);
   // the risk: stress / limit, marked above 1, as drawbar ballast stars 0.5 m
-  const lim = cliArgs.includes('--max-subsoil-stress') ? 1e3 * Number(cliArgs[cliArgs.indexOf('--max-subsoil-stress') + 1].replace('kPa', '')) : 0;
+  // (strength: the soil strength the page estimated, Pa, for --texture-eu)
+  const lim = strength || (cliArgs.includes('--max-subsoil-stress') ? 1e3 * Number(cliArgs[cliArgs.indexOf('--max-subsoil-stress') + 1].replace('kPa', '')) : 0);
   const all = Object.values(cells);
   if (lim > 0) {
     ok(all.every((x) => rel(x.q, x.v / lim) < 1e-12 && x.risk === (x.q > 1)), `${label}: every depth's risk = stress / ${lim / 1e3} kPa, marked where above 1 (${all.filter((x) => x.risk).length} of ${all.length})`);
@@ -149,7 +152,78 @@ async function checkProfile(label, cliArgs) {
     ok(all.every((x) => x.q === null && !x.risk) && await page.$('#profile line.strength') === null && (await text('#cp-risk')).includes('soil strength (precompression stress), e.g. 80 kPa'),
       `${label}: no limit: no risk, no strength line; "${await text('#cp-risk')}"`);
   }
-  ok((await text('#max_sigma-help')).includes('soil strength (precompression stress), e.g. 80 kPa'), `${label}: the limit's field says it is the soil strength`);
+  if (!strength) ok((await text('#max_sigma-help')).includes('soil strength (precompression stress), e.g. 80 kPa'), `${label}: the limit's field says it is the soil strength`);
+}
+
+/* `drawbar CMD ARGS` expected to fail: its message (stderr). */
+function cliError(...args) {
+  try { execFileSync(exe, args, { encoding: 'utf8', stdio: 'pipe' }); } catch (e) { return String(e.stderr); }
+  return '';
+}
+
+/* The soil's strength estimated from the soil (#17): Saffih-Hdadi et al.
+ * (2009) through drawbar_precompression_stress, the same as the CLI's
+ * --texture-eu, the page's S everywhere (the advice's limit, the risk);
+ * bad soil values named beside their fields in g/cm3 and %. */
+async function checkEstimate() {
+  const soil = ['--texture-eu', 'fine', '--bulk-density', '1.45g/cm3', '--water-content', '22%'];
+  await updated(() => page.check('input[name=strength][value=estimate]'));
+  await updated(() => page.selectOption('#texture', 'fine'));
+  await setField('bulk_density', '1,45'); // a decimal comma
+  await setField('water_content', '22');
+  const S = await dv('#strength-value');
+  // fine: 4.19 + 202.54 BD - 10.92 w = 4.19 + 202.54 * 1.45 - 10.92 * 22 = 4.19 + 293.683 - 240.24 = 57.633 kPa
+  ok(rel(S, 57633) < 1e-12, `estimate fine, 1,45 g/cm3, 22 %: ${S} Pa = 4.19 + 202.54 * 1.45 - 10.92 * 22 = 57.633 kPa by hand`);
+  // the CLI's estimate of the same soil: its text's S and its CSV's sigma / risk
+  const ctext = cli('compaction', '--tractor', 'standard', ...soil);
+  const cS = ctext.match(/precompression stress ([\d.]+) kPa/);
+  const crows = csv(cli('compaction', '--tractor', 'standard', ...soil, '--format', 'csv'));
+  ok(cS && cS[1] === (S / 1e3).toFixed(1) && crows.length === 7 && crows.every((r) => rel(1e3 * r.sigma_rear_kPa / r.risk_rear, S) < 2e-5),
+    `estimate ${(S / 1e3).toFixed(3)} kPa = drawbar compaction --texture-eu fine --bulk-density 1.45g/cm3 --water-content 22%: ${cS && cS[1]} kPa, sigma / risk of its CSV within its 6 digits`);
+  const note = await text('#strength-note'), risk = await text('#cp-risk');
+  ok(note.includes('57.6 kPa') && note.includes('fine soil of 1.45 g/cm3 at 22 % water') && note.includes('Saffih-Hdadi et al. (2009') && note.includes('surface layers') &&
+    risk.includes('(estimated for a fine soil after Saffih-Hdadi et al. (2009'), `the estimate and its source beside the table: "${note.slice(0, 120)}..."; "${risk.slice(0, 160)}..."`);
+  ok(await page.$eval('#max_sigma', (e) => e.disabled) && (await text('#max_sigma-help')).includes('estimated'), 'estimating: the ballast options\' limit field replaced by the estimate (disabled, says so)');
+  await checkProfile('standard, 27.5 kN, soil strength estimated (fine, 1.45 g/cm3, 22 %)', soil, S);
+  {
+    const l = await page.$('#tradeoff line.limit');
+    ok(l !== null && Number(await l.getAttribute('data-v')) === S, `trade-off: the estimated strength ${S} Pa is its stress limit, as drawbar ballast --texture-eu takes it`);
+  }
+  await page.locator('#strength-box').screenshot({ path: path.join(art, 'strength-1280.png') });
+  // out of the relation's domain: the library's message, in the field's unit
+  for (const [id, bad, cliArg, unit, k] of [['bulk_density', '1.9', ['--bulk-density', '1.9g/cm3'], 'g/cm3', 1e3], ['water_content', '55', ['--water-content', '55%'], '%', 0.01]]) {
+    await setField(id, bad);
+    const msg = await text('#' + id + '-msg');
+    const err = cliError('compaction', '--tractor', 'standard', ...soil, ...cliArg);
+    const rg = err.match(/allowed \[([\d.]+), ([\d.]+)\]/), why = err.match(/\((the [^)]*Saffih-Hdadi et al\. 2009)\)/);
+    const want = rg && 'allowed: from ' + fmtNum(Number(rg[1]) / k) + ' ' + unit + ' and up to ' + fmtNum(Number(rg[2]) / k) + ' ' + unit;
+    ok(rg && why && msg.includes(want) && msg.includes(why[1]) && msg.startsWith(bad + ' ' + unit + ' is out of range') && !/kg\/m\^3|bulk_density|water_content/.test(msg),
+      `${id} '${bad}': "${msg}" beside the field = the library's range (drawbar compaction: "${err.trim().slice(0, 110)}...") in ${unit}`);
+    ok(await page.$('#profile line.strength') === null && (await text('#cp-risk')).includes('could not be estimated') && (await text('#strength-note')).includes('No estimate') &&
+      await page.$('#tradeoff line.limit') === null, `${id} '${bad}': no strength, no risk, no limit, the note says why`);
+    await setField(id, id === 'bulk_density' ? '1.45' : '22');
+  }
+  // a soil the relation gives no positive strength for: medium fine, 1.1 g/cm3, 40 %: -223 + 347 * 1.1 - 7.93 * 40 = -158.5 kPa
+  await updated(() => page.selectOption('#texture', 'medium fine'));
+  await setField('bulk_density', '1.1');
+  await setField('water_content', '40');
+  {
+    const msg = await text('#bulk_density-msg'), err = cliError('compaction', '--tractor', 'standard', '--texture-eu', 'medium fine', '--bulk-density', '1.1g/cm3', '--water-content', '40%');
+    ok(msg.includes('no positive precompression stress') && err.includes('no positive precompression stress') && msg.includes('(-158 kPa)'),
+      `medium fine, 1.1 g/cm3, 40 %: "${msg}" (drawbar compaction: "${err.trim().slice(0, 80)}...")`);
+  }
+  await updated(() => page.selectOption('#texture', 'medium'));
+  await setField('bulk_density', '1.4');
+  await setField('water_content', '18');
+  // back to a strength given, typed in the compaction section: the limit's field
+  await updated(() => page.check('input[name=strength][value=given]'));
+  await setField('strength_given', '45');
+  {
+    const l = await page.$('#profile line.strength');
+    ok(await page.$eval('#max_sigma', (e) => e.value) === '45' && !(await page.$eval('#max_sigma', (e) => e.disabled)) && l !== null && Number(await l.getAttribute('data-v')) === 45e3 &&
+      (await text('#max_sigma-help')).includes('e.g. 80 kPa'), 'a strength given (45) beside the table: the limit field holds it, the figure\'s line at 45 kPa');
+  }
+  await setField('strength_given', '');
 }
 
 try {
@@ -311,6 +385,7 @@ try {
   await page.locator('#compaction').screenshot({ path: path.join(art, 'compaction-table-1280.png') });
   await page.locator('.profile-wrap').screenshot({ path: path.join(art, 'compaction-1280.png') });
   await setField('max_sigma', '');
+  await checkEstimate();
   await setField('front_share', '55');
   await setField('p_r', '1.2');
   await setField('table_f', '0.8bar:2000kg, 1.6bar:3500kg');
@@ -579,6 +654,6 @@ try {
   await ctx.close();
   fs.rmSync(userDir, { recursive: true, force: true });
 }
-console.log(`screenshots: ${art}/page-1280.png, page-360.png, tradeoff-1280.png, tradeoff-360.png, fuel-1280.png, fuel-360.png, compaction-1280.png, compaction-360.png, compaction-table-1280.png, compaction-table-360.png`);
+console.log(`screenshots: ${art}/page-1280.png, page-360.png, strength-1280.png, tradeoff-1280.png, tradeoff-360.png, fuel-1280.png, fuel-360.png, compaction-1280.png, compaction-360.png, compaction-table-1280.png, compaction-table-360.png`);
 if (failures) { console.log(`${failures} check(s) failed`); process.exit(1); }
 console.log('all browser checks passed');
