@@ -190,6 +190,21 @@ async function checkEstimate() {
     ok(l !== null && Number(await l.getAttribute('data-v')) === S, `trade-off: the estimated strength ${S} Pa is its stress limit, as drawbar ballast --texture-eu takes it`);
   }
   await page.locator('#strength-box').screenshot({ path: path.join(art, 'strength-1280.png') });
+  // a strength the tyre-pressure advice cannot keep: fine, 1.3 g/cm3, 21 %:
+  // 4.19 + 202.54 * 1.3 - 10.92 * 21 = 4.19 + 263.302 - 229.32 = 38.172 kPa,
+  // below the rear wheel's 0.5 m stress at every allowed pressure (42.2 kPa advised)
+  await setField('bulk_density', '1.3');
+  await setField('water_content', '21');
+  {
+    const S2 = await dv('#strength-value');
+    const out = cli('ballast', '--tractor', 'standard', '--soil', 'lete-sand', '--pull', '27.5kN', '--texture-eu', 'fine', '--bulk-density', '1.3g/cm3', '--water-content', '21%');
+    const none = out.includes('no allowed pressure keeps the subsoil stress within ' + (S2 / 1e3).toFixed(1) + ' kPa');
+    ok(rel(S2, 38172) < 1e-12 && none && await page.$('#p-none-within') !== null && (await text('#p-none-within')).includes((S2 / 1e3).toFixed(1) + ' kPa') &&
+      (await text('#b-current-sigma_r')).endsWith('*'),
+      `estimate fine, 1.3 g/cm3, 21 %: ${S2} Pa (38.172 kPa by hand) is the limit of the ballast table and the tyre-pressure advice: no pressure within it, as drawbar ballast --texture-eu says (${none})`);
+  }
+  await setField('bulk_density', '1.45');
+  await setField('water_content', '22');
   // out of the relation's domain: the library's message, in the field's unit
   for (const [id, bad, cliArg, unit, k] of [['bulk_density', '1.9', ['--bulk-density', '1.9g/cm3'], 'g/cm3', 1e3], ['water_content', '55', ['--water-content', '55%'], '%', 0.01]]) {
     await setField(id, bad);
