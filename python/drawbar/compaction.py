@@ -1,6 +1,7 @@
 """The compaction profile below a tractor's wheels (doc/model.md section 16,
 (S.9)): the stress per depth and the compaction risk, as the compaction
-tools present it."""
+tools present it; the soil's strength given, or estimated from texture, dry
+bulk density and water content (Saffih-Hdadi et al. 2009, (S.10)-(S.15))."""
 from __future__ import annotations
 
 import math
@@ -293,7 +294,8 @@ class CompactionProfile:
 
     def __repr__(self) -> str:
         s = self.precompression_stress
-        lim = f", S={s * 1e-3:.1f} kPa, at risk {self.at_risk().round(3).tolist()} m" \
+        est = " estimated" if self.soil_strength is not None else ""
+        lim = f", S={s * 1e-3:.1f} kPa{est}, at risk {self.at_risk().round(3).tolist()} m" \
             if not math.isnan(s) else ""
         return (f"CompactionProfile({len(self)} depths {self.z[0]:g}..{self.z[-1]:g} m, "
                 f"sigma_front {self.sigma_front[0] * 1e-3:.1f}..{self.sigma_front[-1] * 1e-3:.1f}"
