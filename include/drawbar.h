@@ -2649,7 +2649,9 @@ DRAWBAR_API int drawbar_subsoil_stress(const drawbar_contact *c, double v,
  * drawbar_subsoil_stress) and ratio[i] = sigma_z[i] / sigma_pc (S.9),
  * sigma_pc the soil's precompression stress (Pa, > 0, given by the user;
  * 0: not known, ratio[i] = NAN); ratio > 1: the stress exceeds the soil's
- * strength, compaction risk. */
+ * strength, compaction risk.  One strength at every depth: the ratio is
+ * drawbar_compaction_risk's with one horizon; for a strength per horizon
+ * pass sigma_pc 0 and call drawbar_compaction_risk on sigma_z. */
 DRAWBAR_API int drawbar_compaction_profile(const drawbar_contact *c, double v,
                                            double sigma_pc, const double *z,
                                            int nz, int nodes, double *sigma_z,
@@ -2820,6 +2822,98 @@ DRAWBAR_API int drawbar_texture_eu_class(double clay, double sand, int *cls,
 DRAWBAR_API int drawbar_precompression_stress(int cls, double rho_d, double w,
                                               double *sigma_pc,
                                               drawbar_error *err);
+
+/* ---- The soil's strength per horizon (doc/model.md section 16, "Soil
+ * strength per horizon") ---------------------------------------------- */
+
+/* The most horizons of a soil's strength. */
+#define DRAWBAR_HORIZONS_MAX 8
+/* The deepest horizon boundary accepted, m, and the largest strength, Pa
+ * (a soil's precompression stress is far below it: a check on units). */
+#define DRAWBAR_HORIZON_BOTTOM_MAX 10.0
+#define DRAWBAR_HORIZON_PC_MAX 1.0e7
+
+/* One horizon (layer) of the soil, from the bottom of the one above (the
+ * surface for the first) down to its own bottom. */
+typedef struct {
+    double bottom;   /* lower boundary, m below the surface, above the
+                        horizon above's, <= DRAWBAR_HORIZON_BOTTOM_MAX;
+                        0: none, the horizon reaches down without end
+                        (the last horizon only)                         */
+    double sigma_pc; /* precompression stress, Pa, (0, DRAWBAR_HORIZON_PC_MAX] */
+    int texture;     /* 0: sigma_pc given; else the enum drawbar_texture_eu
+                        it was estimated for (drawbar_precompression_stress
+                        at rho_d, w)                                    */
+    double rho_d;    /* the estimate's dry bulk density, kg/m^3 (texture > 0) */
+    double w;        /* the estimate's gravimetric water content, kg/kg    */
+} drawbar_horizon;
+
+/* The soil's strength per depth: n horizons from the surface down.  A
+ * depth z on a boundary belongs to the horizon above it: horizon i holds
+ * h[i-1].bottom < z <= h[i].bottom (0 < z for the first).  n == 0: the
+ * strength is not known.  Caller-owned; fill with
+ * drawbar_soil_strength_init and drawbar_soil_strength_add /
+ * _add_estimate, or drawbar_soil_strength_parse (drawbar_io.h). */
+typedef struct {
+    int n;                                   /* 0 .. DRAWBAR_HORIZONS_MAX */
+    drawbar_horizon h[DRAWBAR_HORIZONS_MAX]; /* from the surface down     */
+} drawbar_soil_strength;
+
+/* No horizon (n = 0, the strength not known). */
+DRAWBAR_API void drawbar_soil_strength_init(drawbar_soil_strength *s);
+
+/* Append a horizon of strength sigma_pc (Pa) reaching down to bottom (m;
+ * 0: without end).  DRAWBAR_OK; DRAWBAR_EINVAL (*s unchanged) with err
+ * naming "sigma_pc" or "bottom" ("allowed [lo, hi] unit"; a bottom not
+ * below the one above, or a horizon below one without a bottom), or
+ * "horizons" when s already holds DRAWBAR_HORIZONS_MAX. */
+DRAWBAR_API int drawbar_soil_strength_add(drawbar_soil_strength *s,
+                                          double bottom, double sigma_pc,
+                                          drawbar_error *err);
+
+/* drawbar_soil_strength_add with the strength estimated by
+ * drawbar_precompression_stress(cls, rho_d, w) (its errors too). */
+DRAWBAR_API int drawbar_soil_strength_add_estimate(drawbar_soil_strength *s,
+                                                   double bottom, int cls,
+                                                   double rho_d, double w,
+                                                   drawbar_error *err);
+
+/* DRAWBAR_OK when *s is a valid strength with at least one horizon (the
+ * rules of drawbar_soil_strength_add), else DRAWBAR_EINVAL with err
+ * naming the bad field. */
+DRAWBAR_API int drawbar_soil_strength_check(const drawbar_soil_strength *s,
+                                            drawbar_error *err);
+
+/* The index of the horizon holding depth z (m), or -1: s NULL or empty,
+ * z not positive and finite, or below the last horizon's bottom. */
+DRAWBAR_API int drawbar_soil_strength_horizon(const drawbar_soil_strength *s,
+                                              double z);
+
+/* The strength (Pa) at depth z (m) into *sigma_pc.  DRAWBAR_OK, or
+ * DRAWBAR_EINVAL with err naming "z" (not positive, or below the last
+ * bottom: the strength is not known there) or the invalid field of *s. */
+DRAWBAR_API int drawbar_soil_strength_at(const drawbar_soil_strength *s,
+                                         double z, double *sigma_pc,
+                                         drawbar_error *err);
+
+/* The compaction risk (S.9) per depth against each depth's own strength:
+ * ratio[i] = sigma_z[i] / S(z[i]) for i < nz, S from *s (drawbar_soil_
+ * strength_at); s NULL or s->n == 0: the strength is not known, every
+ * ratio[i] = NAN.  With one horizon without a bottom it is sigma_z / S at
+ * every depth, drawbar_compaction_profile's ratio.  DRAWBAR_OK, or
+ * DRAWBAR_EINVAL as drawbar_soil_strength_at (ratio untouched). */
+DRAWBAR_API int drawbar_compaction_risk(const drawbar_soil_strength *s,
+                                        const double *z, const double *sigma_z,
+                                        int nz, double *ratio,
+                                        drawbar_error *err);
+
+/* The advice's stress limit from the soil's strength: lim->sigma_max =
+ * the strength at the limit's depth lim->z (drawbar_soil_strength_at; the
+ * default z 0.5 m); s NULL or empty: 0, no limit.  Statuses as
+ * drawbar_soil_strength_at (lim untouched on failure). */
+DRAWBAR_API int drawbar_stress_limit_from_strength(drawbar_stress_limit *lim,
+                                                   const drawbar_soil_strength *s,
+                                                   drawbar_error *err);
 
 #ifdef __cplusplus
 }

@@ -48,7 +48,8 @@
  *   [fuel]
  *   [ballast]      optional: front_carrier, rear_ballast (m), max_mass (kg),
  *                  min_front_share, tyre_table_front, tyre_table_rear,
- *                  max_subsoil_stress
+ *                  max_subsoil_stress or soil_strength (per horizon,
+ *                  drawbar_soil_strength_parse), profile
  *                  (drawbar_tyre_table_parse)
  * Derived keys (K_W, tau_d, l1, l2) are applied after all primary values.
  *
@@ -160,6 +161,36 @@ DRAWBAR_API int drawbar_tyre_table_parse(const char *text,
                                          drawbar_tyre_load_table *table,
                                          drawbar_error *err);
 
+/*
+ * The soil's strength per horizon (drawbar_soil_strength), as
+ * `drawbar compaction --soil-strength` and [ballast] soil_strength take it:
+ * horizons from the surface down, separated by ',', each
+ *     BOTTOM:STRENGTH           0.3m:40kPa
+ *     BOTTOM:CLASS:DENSITY:WATER  0.3m:fine:1.5g/cm3:20%   (estimated,
+ *                               drawbar_precompression_stress)
+ * where the last horizon may leave out "BOTTOM:" and then reaches down
+ * without end ("0.3m:40kPa, fine:1.5g/cm3:20%": 40 kPa down to 0.30 m,
+ * the estimate below).  Units as drawbar_quantity_parse (a bare number is
+ * SI: m, Pa, kg/m^3, kg/kg); CLASS as drawbar_texture_eu_index
+ * ("medium-fine").  A depth on a boundary belongs to the horizon above.
+ * DRAWBAR_OK; DRAWBAR_EINVAL with err->value the bad part (a horizon or
+ * one of its fields) and err->message naming it and its horizon, e.g.
+ * "horizon 2 ('fine:1.8g/cm3:20%'): bulk_density: ..."; *s untouched.
+ */
+DRAWBAR_API int drawbar_soil_strength_parse(const char *text,
+                                            drawbar_soil_strength *s,
+                                            drawbar_error *err);
+
+/* The text of a strength that drawbar_soil_strength_parse reads back to
+ * the same values, bit for bit: "0.3m:40kPa,fine:1.5g/cm3:20%" (the
+ * shortest digits that do; class names with '-').  Into buf (len bytes,
+ * DRAWBAR_SOIL_STRENGTH_TEXT_MAX always suffices); returns the length
+ * written, or -1 when *s is not valid (drawbar_soil_strength_check) or
+ * buf too small (buf then ""). */
+#define DRAWBAR_SOIL_STRENGTH_TEXT_MAX 1024
+DRAWBAR_API int drawbar_soil_strength_format(const drawbar_soil_strength *s,
+                                             char *buf, size_t len);
+
 /* A tyre designation as on the sidewall and the nominal geometry it gives
  * (src/tyre_designation.c cites the rules).  Kinds: */
 enum drawbar_tyre_kind {
@@ -209,6 +240,11 @@ typedef struct {
     int has_profile; int profile; /* profile = true|false: 1 shows the
                                   compaction risk per depth of each option
                                   (drawbar ballast --profile)             */
+    int has_soil_strength;      /* soil_strength = 0.3m:40kPa, 90kPa: the
+                                  strength per horizon
+                                  (drawbar_soil_strength_parse); not with
+                                  max_subsoil_stress                      */
+    drawbar_soil_strength soil_strength;
 } drawbar_ballast_file;
 
 /* The options of `drawbar ballast` for a tractor file's [ballast] section
@@ -217,7 +253,9 @@ typedef struct {
  * with the keys b gives put over them -- front_carrier, rear_ballast,
  * max_mass, min_front_share into *bo; tyre_table_front/_rear into po->table
  * and bo->tyre_table; max_subsoil_stress into the sigma_max of both
- * (depth and concentration keep their defaults).  The caller's own
+ * (depth and concentration keep their defaults), or soil_strength's
+ * strength at the limit's default depth (drawbar_stress_limit_from_strength;
+ * none when its horizons end above that depth).  The caller's own
  * settings (command-line options) go over these. */
 DRAWBAR_API void drawbar_ballast_file_options(const drawbar_ballast_file *b,
                                               drawbar_ballast_options *bo,

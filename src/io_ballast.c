@@ -96,9 +96,10 @@ static const struct {
     {"max_mass", "mass"},        {"min_front_share", "ratio"},
     {"tyre_table_front", NULL},  {"tyre_table_rear", NULL},
     {"max_subsoil_stress", "pressure"},
-    {"profile", NULL},
+    {"profile", NULL},           {"soil_strength", NULL},
 };
-enum { KEY_PROFILE = 7 }; /* a flag, true or false */
+enum { KEY_PROFILE = 7 };  /* a flag, true or false */
+enum { KEY_STRENGTH = 8 }; /* horizons, drawbar_soil_strength_parse */
 enum { NKEYS = sizeof ballast_keys / sizeof *ballast_keys };
 
 static int ballast_error(drawbar_error *err, const char *file, int line,
@@ -124,6 +125,18 @@ static int profile_key(drawbar_ballast_file *b, const char *file,
     return DRAWBAR_OK;
 }
 
+/* soil_strength = horizons into b->soil_strength. */
+static int strength_key(drawbar_ballast_file *b, const char *file,
+                        const char *key, const char *value, int line,
+                        drawbar_error *err)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_soil_strength_parse(value, &b->soil_strength, &e))
+        return ballast_error(err, file, line, key, value, e.message);
+    b->has_soil_strength = 1;
+    return DRAWBAR_OK;
+}
+
 int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
                     const char *key, const char *value, int line,
                     drawbar_error *err)
@@ -138,11 +151,12 @@ int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
                              "front_carrier, rear_ballast, max_mass, "
                              "min_front_share, tyre_table_front, "
                              "tyre_table_rear, max_subsoil_stress, "
-                             "profile");
+                             "profile, soil_strength");
     int *have[NKEYS] = {&b->has_front_carrier, &b->has_rear_ballast,
                         &b->has_max_mass, &b->has_min_front_share,
                         &b->has_tyre_table[0], &b->has_tyre_table[1],
-                        &b->has_max_subsoil_stress, &b->has_profile};
+                        &b->has_max_subsoil_stress, &b->has_profile,
+                        &b->has_soil_strength};
     double *slot[4] = {&b->front_carrier, &b->rear_ballast, &b->max_mass,
                        &b->min_front_share};
     if (*have[k])
@@ -151,6 +165,13 @@ int dbi_ballast_key(drawbar_ballast_file *b, const char *file,
                              "once");
     if (k == KEY_PROFILE)
         return profile_key(b, file, key, value, line, err);
+    if ((k == KEY_STRENGTH && b->has_max_subsoil_stress)
+        || (k == 6 && b->has_soil_strength))
+        return ballast_error(err, file, line, key, value,
+                             "give max_subsoil_stress (one strength) or "
+                             "soil_strength (per horizon), not both");
+    if (k == KEY_STRENGTH)
+        return strength_key(b, file, key, value, line, err);
     char msg[512];
     double *to = k == 6 ? &b->max_subsoil_stress : k < 4 ? slot[k] : NULL;
     int bad = !to ? tyre_table(value, &b->tyre_table[k - 4], msg, sizeof msg)
@@ -188,6 +209,11 @@ void drawbar_ballast_file_options(const drawbar_ballast_file *b,
             po->table[k] = b->tyre_table[k];
     if (b->has_max_subsoil_stress)
         bo->stress.sigma_max = po->stress.sigma_max = b->max_subsoil_stress;
+    /* the strength at the limit's depth (none when the horizons end above) */
+    if (b->has_soil_strength
+        && drawbar_stress_limit_from_strength(&bo->stress, &b->soil_strength,
+                                              NULL) == DRAWBAR_OK)
+        po->stress.sigma_max = bo->stress.sigma_max;
     for (int k = 0; k < 2; k++)
         bo->tyre_table[k] = po->table[k];
 }

@@ -394,6 +394,10 @@ static void write_ballast(FILE *f, const drawbar_ballast_file *b)
         write_exact(f, "max_subsoil_stress", b->max_subsoil_stress);
     if (b->has_profile)
         fprintf(f, "profile = %s\n", b->profile ? "true" : "false");
+    char hz[DRAWBAR_SOIL_STRENGTH_TEXT_MAX];
+    if (b->has_soil_strength
+        && drawbar_soil_strength_format(&b->soil_strength, hz, sizeof hz) > 0)
+        fprintf(f, "soil_strength = %s\n", hz);
     for (int k = 0; k < 2; k++) {
         const drawbar_tyre_load_table *t = &b->tyre_table[k];
         if (!b->has_tyre_table[k])

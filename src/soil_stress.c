@@ -216,15 +216,18 @@ int drawbar_compaction_profile(const drawbar_contact *c, double v,
     if (z == NULL || sigma_z == NULL || ratio == NULL || nz < 0)
         return dbi_error_set(err, DRAWBAR_EINVAL, NULL, 0, NULL, NULL,
                              "drawbar_compaction_profile: NULL argument");
-    /* sigma_pc 0: no strength given, the stresses alone (ratio NAN) */
+    /* sigma_pc 0: no strength given, the stresses alone (ratio NAN); else
+     * one horizon without end, the same strength at every depth */
+    drawbar_soil_strength S;
+    drawbar_soil_strength_init(&S);
     int rc = sigma_pc == 0.0 ? DRAWBAR_OK
                              : positive(err, "sigma_pc", sigma_pc, "Pa");
-    for (int i = 0; !rc && i < nz; i++) {
+    if (!rc && sigma_pc > 0.0)
+        rc = drawbar_soil_strength_add(&S, 0.0, sigma_pc, err);
+    for (int i = 0; !rc && i < nz; i++)
         rc = drawbar_subsoil_stress(c, v, z[i], nodes, &sigma_z[i], err);
-        if (!rc)
-            ratio[i] = sigma_pc > 0.0 ? sigma_z[i] / sigma_pc /* (S.9) */
-                                      : NAN;
-    }
+    if (!rc)
+        rc = drawbar_compaction_risk(&S, z, sigma_z, nz, ratio, err); /* (S.9) */
     return rc;
 }
 

@@ -92,8 +92,24 @@ static inline int io_same_ballast(const drawbar_ballast_file *a,
         || a->has_max_mass != b->has_max_mass
         || a->has_min_front_share != b->has_min_front_share
         || a->has_profile != b->has_profile
-        || (a->has_profile && a->profile != b->profile))
+        || (a->has_profile && a->profile != b->profile)
+        || a->has_max_subsoil_stress != b->has_max_subsoil_stress
+        || (a->has_max_subsoil_stress
+            && !IO_SAME_D(a->max_subsoil_stress, b->max_subsoil_stress))
+        || a->has_soil_strength != b->has_soil_strength)
         return 0;
+    if (a->has_soil_strength) {
+        const drawbar_soil_strength *x = &a->soil_strength, *y = &b->soil_strength;
+        if (x->n != y->n)
+            return 0;
+        for (int i = 0; i < x->n; i++)
+            if (!IO_SAME_D(x->h[i].bottom, y->h[i].bottom)
+                || !IO_SAME_D(x->h[i].sigma_pc, y->h[i].sigma_pc)
+                || x->h[i].texture != y->h[i].texture
+                || (x->h[i].texture && (!IO_SAME_D(x->h[i].rho_d, y->h[i].rho_d)
+                                        || !IO_SAME_D(x->h[i].w, y->h[i].w))))
+                return 0;
+    }
     if ((a->has_front_carrier && !IO_SAME_D(a->front_carrier, b->front_carrier))
         || (a->has_rear_ballast && !IO_SAME_D(a->rear_ballast, b->rear_ballast))
         || (a->has_max_mass && !IO_SAME_D(a->max_mass, b->max_mass))

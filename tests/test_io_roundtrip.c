@@ -158,6 +158,21 @@ static void test_engine_presets(void **state)
             b->tyre_table[1].pressure[k] = 0.8e5 + 0.4e5 * k;
             b->tyre_table[1].load[k] = (3150.0 + 700.0 * k) * DRAWBAR_G;
         }
+        /* the strength per horizon: a given topsoil, an estimated subsoil
+         * (fine, 1.5 g/cm3, 15 %), a deep one without end; then instead
+         * the one strength max_subsoil_stress (the two exclude each other) */
+        drawbar_soil_strength_init(&b->soil_strength);
+        assert_int_equal(drawbar_soil_strength_add(&b->soil_strength, 0.3, 41.25e3, NULL),
+                         DRAWBAR_OK);
+        assert_int_equal(drawbar_soil_strength_add_estimate(&b->soil_strength, 0.65,
+                             DRAWBAR_TEXTURE_EU_FINE, 1500.0, 0.15, NULL), DRAWBAR_OK);
+        assert_int_equal(drawbar_soil_strength_add(&b->soil_strength, 0.0, 123456.7, NULL),
+                         DRAWBAR_OK);
+        b->has_soil_strength = 1;
+        roundtrip_tractor(&tf, NULL, "map");
+        b->has_soil_strength = 0;
+        b->has_max_subsoil_stress = 1;
+        b->max_subsoil_stress = 81.3e3;
         roundtrip_tractor(&tf, NULL, "map");
     }
 }
@@ -196,6 +211,12 @@ static void test_soil_presets(void **state)
     }
 }
 
+/* A valid tractor without [ballast] (14 lines). */
+#define GOOD_TRACTOR_B                                                        \
+    "[tractor]\nW = 87.2 kN\nB = 2.88 m\nK_M = 0.58\nh = 0.56 m\n"         \
+    "L = 6.59 %\neta_tr = 0.867\n[front_tyres]\nr = 0.702 m\n"             \
+    "b = 0.6 m\n[rear_tyres]\nr = 0.85 m\nb = 0.75 m\n"
+
 /* drawbar_ballast_file_options: no section gives the two defaults; each
  * key of a section lands in its option, the rest keep their defaults, and
  * the tyre tables and stress limit are the same in both outputs. */
@@ -232,6 +253,35 @@ static void test_ballast_file_options(void **state)
     assert_memory_equal(&po.table[0], &po_def.table[0], sizeof po.table[0]);
     for (int k = 0; k < 2; k++)
         assert_memory_equal(&bo.tyre_table[k], &po.table[k], sizeof po.table[k]);
+
+    /* soil_strength: the limit is the strength at the default depth 0.5 m
+     * (the horizon 0.3 .. 0.6 m, 70 kPa: on neither boundary); horizons
+     * ending above 0.5 m give no limit; with max_subsoil_stress an error */
+    static const char *const strength[] = {
+        "soil_strength = 0.3m:40kPa, 0.6m:70kPa, 110kPa\n",
+        "soil_strength = 0.3m:40kPa\n",
+        "max_subsoil_stress = 80 kPa\nsoil_strength = 40kPa\n",
+        "soil_strength = 40kPa\nmax_subsoil_stress = 80 kPa\n",
+        "soil_strength = 0.3m:40kPa,0.2m:60kPa\n"};
+    const double limit[2] = {70e3, 0.0};
+    for (int i = 0; i < 5; i++) {
+        char text[1024];
+        snprintf(text, sizeof text, "%s[ballast]\n%s", GOOD_TRACTOR_B, strength[i]);
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        int rc = drawbar_tractor_file_read_buffer(text, strlen(text), "s.ini", &tf, &e);
+        if (i >= 2) {
+            assert_int_equal(rc, DRAWBAR_EINVAL);
+            assert_int_equal(e.line, i == 4 ? 15 : 16);
+            assert_string_equal(e.key, i == 3 ? "max_subsoil_stress" : "soil_strength");
+            assert_non_null(strstr(e.message, i == 4 ? "horizon 2 ('0.2m:60kPa')"
+                                                     : "not both"));
+            continue;
+        }
+        assert_int_equal(rc, DRAWBAR_OK);
+        assert_true(tf.ballast.has_soil_strength);
+        drawbar_ballast_file_options(&tf.ballast, &bo, &po);
+        assert_true(bo.stress.sigma_max == limit[i] && po.stress.sigma_max == limit[i]);
+    }
 }
 
 /* ---- the rules of the INI reader, with every field of the error ---------- */
