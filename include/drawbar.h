@@ -2832,6 +2832,9 @@ DRAWBAR_API int drawbar_precompression_stress(int cls, double rho_d, double w,
  * (a soil's precompression stress is far below it: a check on units). */
 #define DRAWBAR_HORIZON_BOTTOM_MAX 10.0
 #define DRAWBAR_HORIZON_PC_MAX 1.0e7
+/* A depth within this of a boundary, m, is on it (1 nm: depths summed in
+ * floating point, 0.2 + 0.1 = 0.30000000000000004, are on 0.3 m). */
+#define DRAWBAR_HORIZON_BOUNDARY_TOL 1.0e-9
 
 /* One horizon (layer) of the soil, from the bottom of the one above (the
  * surface for the first) down to its own bottom. */
@@ -2849,8 +2852,9 @@ typedef struct {
 } drawbar_horizon;
 
 /* The soil's strength per depth: n horizons from the surface down.  A
- * depth z on a boundary belongs to the horizon above it: horizon i holds
- * h[i-1].bottom < z <= h[i].bottom (0 < z for the first).  n == 0: the
+ * depth z on a boundary (to DRAWBAR_HORIZON_BOUNDARY_TOL) belongs to the
+ * horizon above it: horizon i holds h[i-1].bottom < z <= h[i].bottom (0 <
+ * z for the first).  n == 0: the
  * strength is not known.  Caller-owned; fill with
  * drawbar_soil_strength_init and drawbar_soil_strength_add /
  * _add_estimate, or drawbar_soil_strength_parse (drawbar_io.h). */

@@ -120,9 +120,13 @@ int drawbar_soil_strength_horizon(const drawbar_soil_strength *s, double z)
     if (!s || s->n < 1 || s->n > DRAWBAR_HORIZONS_MAX
         || !(isfinite(z) && z > 0.0))
         return -1;
+    /* on a boundary (to DRAWBAR_HORIZON_BOUNDARY_TOL, so that a depth
+     * summed as 0.2 + 0.1 m = 0.30000000000000004 is on 0.3 m): the
+     * horizon above */
     for (int i = 0; i < s->n; i++)
-        if (s->h[i].bottom == 0.0 || z <= s->h[i].bottom)
-            return i; /* on a boundary: the horizon above */
+        if (s->h[i].bottom == 0.0
+            || z <= s->h[i].bottom + DRAWBAR_HORIZON_BOUNDARY_TOL)
+            return i;
     return -1;
 }
 

@@ -56,6 +56,8 @@ static void test_boundaries(void **state)
     assert_int_equal(s.n, 3);
     static const struct { double z; int i; double pc; } rows[] = {
         {0.01, 0, 40e3},  {0.3, 0, 40e3},   {0.3000001, 1, 60e3},
+        {0.2 + 0.1, 0, 40e3}, /* 0.30000000000000004: on the boundary */
+        {0.3 + 0.9e-9, 0, 40e3}, {0.3 + 1.1e-9, 1, 60e3}, /* the 1 nm */
         {0.45, 1, 60e3},  {0.6, 1, 60e3},   {0.6000001, 2, 90e3},
         {2.0, 2, 90e3},   {1000.0, 2, 90e3}, /* the last has no bottom */
     };
