@@ -13,6 +13,8 @@
  *   tyre_table_front = 0.8bar:3150kg, 1.2bar:3900kg, 1.6bar:4500kg
  *   tyre_table_rear = ...   ; optional load/inflation tables (one tyre)
  *   max_subsoil_stress = 80 kPa ; optional limit (--max-subsoil-stress)
+ *   soil_strength = 0.3m:40kPa, 90kPa ; or the strength per horizon
+ *                           ; (--soil-strength): the limit at its depth
  *   profile = true          ; optional: the compaction profile (--profile)
  * and may be overridden by the options of the same names.
  *
@@ -80,6 +82,12 @@ static const char ballast_usage[] =
     "                          (e.g. the soil's precompression stress, 80kPa):\n"
     "                          the advised ballast and pressures are the best\n"
     "                          eta_T among those within it; risk = stress / S\n"
+    "  --soil-strength LIST    instead of S, the soil's strength per horizon\n"
+    "                          (as 'drawbar compaction --soil-strength', e.g.\n"
+    "                          0.3m:40kPa,fine:1.5g/cm3:20%%): the limit S is\n"
+    "                          the strength at --stress-depth, --profile's risk\n"
+    "                          each depth's own (default: [ballast]\n"
+    "                          soil_strength of the tractor file)\n"
     "  --texture-eu CLASS      instead of S, estimate the soil's strength\n"
     "                          (precompression stress, Saffih-Hdadi et al.\n"
     "                          2009, a surface-layer relation) as S: the\n"
@@ -342,6 +350,10 @@ static const struct {
     {"ratio", offsetof(drawbar_ballast_options, min_front_share)},
 };
 
+/* Where the advice's stress limit came from. */
+enum limit_source { LIM_NONE, LIM_OPTION, LIM_FILE, LIM_ESTIMATE, LIM_LIST,
+                    LIM_FILE_LIST };
+
 /* The options a compaction profile is shown for (--profile): the current
  * tractor, the advised pressures, the front and the rear ballast move. */
 enum { PROFILE_OPTIONS = 4 };
@@ -362,8 +374,12 @@ typedef struct {
     const char *qty_arg[NQUANTITIES];     /* the quantities' values */
     const char *press_arg, *table_arg[2]; /* --tyre-pressure, the tables */
     const char *depth_arg, *conc_arg, *smax_arg; /* the subsoil stress */
+    const char *hz_arg; /* --soil-strength */
     cli_strength est; /* --texture-eu ...: the limit S estimated */
     double z, v, sigma_max; /* subsoil stress depth, m; factor; limit, Pa */
+    int lim_from;       /* where sigma_max came from: enum limit_source */
+    drawbar_soil_strength strength; /* --profile's strength per depth: the
+                           horizons, or one horizon of sigma_max (n 0: none) */
     int want_pressure;
     drawbar_tyre_pressure_options po;
     drawbar_ballast_options o;
@@ -402,6 +418,7 @@ static const cli_opt ballast_opts[] = {
     CLI_VALUE("--stress-depth", ballast_run, depth_arg),
     CLI_VALUE("--concentration", ballast_run, conc_arg),
     CLI_VALUE("--max-subsoil-stress", ballast_run, smax_arg),
+    CLI_VALUE("--soil-strength", ballast_run, hz_arg),
     CLI_VALUE("--texture-eu", ballast_run, est.texture_arg),
     CLI_VALUE("--clay", ballast_run, est.clay_arg),
     CLI_VALUE("--sand", ballast_run, est.sand_arg),
@@ -430,7 +447,20 @@ static int profile_options(void *state)
         return cli_usage_error(&R->a, "--profile: text only (the CSV is one "
                                "row per option; 'drawbar compaction --format "
                                "csv' gives a profile per depth)");
-    return cli_depths_option(&R->a, R->depths_arg, R->pz, &R->nz);
+    int st = cli_depths_option(&R->a, R->depths_arg, R->pz, &R->nz);
+    for (int i = 0; st < 0 && R->strength.n > 0 && i < R->nz; i++) {
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        double S;
+        if (drawbar_soil_strength_at(&R->strength, R->pz[i], &S, &e))
+            return cli_usage_error(&R->a, "--depths: %s: %s",
+                                   R->lim_from == LIM_LIST
+                                       ? "--soil-strength"
+                                       : "[ballast] soil_strength",
+                                   e.message
+                                       + (strncmp(e.message, "z: ", 3) ? 0
+                                                                       : 3));
+    }
+    return st;
 }
 
 /* --pull given, --tyre-pressure on or off. */
@@ -632,8 +662,25 @@ static void pressure_fuel(const ballast_run *R, char *text, size_t n)
 /* Where the limit S came from, for the reports. */
 static const char *limit_source(const ballast_run *R)
 {
-    return R->est.given ? "the estimated soil strength"
-                        : "--max-subsoil-stress";
+    switch (R->lim_from) {
+    case LIM_ESTIMATE:
+        return "the estimated soil strength";
+    case LIM_FILE:
+        return "[ballast] max_subsoil_stress";
+    case LIM_LIST:
+        return "the --soil-strength at the stress depth";
+    case LIM_FILE_LIST:
+        return "[ballast] soil_strength at the stress depth";
+    default:
+        return "--max-subsoil-stress";
+    }
+}
+
+/* 1 when the strength is per horizon (--soil-strength, [ballast]
+ * soil_strength). */
+static int per_horizon(const ballast_run *R)
+{
+    return R->lim_from == LIM_LIST || R->lim_from == LIM_FILE_LIST;
 }
 
 /* The estimate's line: "soil strength: precompression stress 81.0 kPa
@@ -641,6 +688,18 @@ static const char *limit_source(const ballast_run *R)
 static void estimate_line(const ballast_run *R)
 {
     char src[256];
+    if (per_horizon(R)) {
+        char hz[1024];
+        cli_horizons_text(&R->strength, hz, sizeof hz);
+        printf("  soil strength per horizon (%s): %s; the advice's limit is "
+               "the strength at the stress depth %.2f m, %.1f kPa (and with "
+               "--profile each depth's own)\n",
+               R->lim_from == LIM_LIST ? "--soil-strength"
+                                       : "the tractor file's [ballast] "
+                                         "soil_strength", hz, R->z,
+               R->sigma_max * 1e-3);
+        return;
+    }
     if (!R->est.given)
         return;
     cli_strength_source(&R->est, src, sizeof src);
@@ -681,7 +740,10 @@ static void ballast_table(const ballast_run *R)
     printf("  (sigma: vertical stress at %.2f m below one wheel at its static "
            "load and the tyres' current pressure, Keller 2005 contact, Soehne "
            "v = %.2g, doc/model.md section 16%s)\n", R->z, R->v,
-           lim > 0.0 ? R->est.given ? "; risk: the larger / the estimated soil "
+           lim > 0.0 ? per_horizon(R)
+                           ? "; risk: the larger / the soil strength at that "
+                             "depth, *: above"
+                       : R->est.given ? "; risk: the larger / the estimated soil "
                                       "strength, *: above"
                                     : "; risk: the larger / --max-subsoil-stress, "
                                       "*: above"
@@ -714,17 +776,58 @@ static int stress_options(void *state)
                                    "number in (1, 20] (3 wet .. 6 dry soil)",
                                    R->conc_arg);
     }
+    R->lim_from = R->sigma_max > 0.0 ? LIM_FILE : LIM_NONE;
+    if (R->hz_arg && R->smax_arg)
+        return cli_usage_error(&R->a, "--soil-strength and "
+                               "--max-subsoil-stress: give the strength per "
+                               "horizon (the limit is its strength at the "
+                               "stress depth) or the limit, not both");
     if (R->smax_arg && (st = cli_positive_option(&R->a, "--max-subsoil-stress",
                                                  R->smax_arg, "pressure",
                                                  &R->sigma_max)) >= 0)
         return st;
+    if (R->smax_arg)
+        R->lim_from = LIM_OPTION;
     if ((st = cli_strength_option(&R->a, &R->est,
                                   R->smax_arg ? "--max-subsoil-stress"
+                                  : R->hz_arg ? "--soil-strength"
                                               : NULL)) >= 0)
         return st;
-    if (R->est.given) /* over the file's max_subsoil_stress */
+    if (R->est.given) { /* over the file's max_subsoil_stress */
         R->sigma_max = R->est.sigma_pc;
+        R->lim_from = LIM_ESTIMATE;
+    }
+    drawbar_soil_strength_init(&R->strength);
+    const drawbar_ballast_file *fb = &R->setup.ballast;
+    if (R->hz_arg) {
+        if ((st = cli_soil_strength_option(&R->a, R->hz_arg, &R->strength))
+            >= 0)
+            return st;
+        R->lim_from = LIM_LIST;
+    } else if (!R->smax_arg && !R->est.given && R->setup.has_ballast
+               && fb->has_soil_strength) {
+        R->strength = fb->soil_strength;
+        R->lim_from = LIM_FILE_LIST;
+    }
     drawbar_stress_limit lim = {R->sigma_max, R->z, R->v};
+    if (per_horizon(R)) { /* the limit: the strength at the limit's depth */
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        if (drawbar_stress_limit_from_strength(&lim, &R->strength, &e))
+            return cli_usage_error(&R->a, "%s: the advice's limit at the "
+                                   "stress depth: %s",
+                                   R->lim_from == LIM_LIST
+                                       ? "--soil-strength"
+                                       : "[ballast] soil_strength",
+                                   e.message
+                                       + (strncmp(e.message, "z: ", 3) ? 0
+                                                                       : 3));
+        R->sigma_max = lim.sigma_max;
+    } else if (R->sigma_max > 0.0) { /* one strength at every depth */
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        if (drawbar_soil_strength_add(&R->strength, 0.0, R->sigma_max, &e))
+            return cli_usage_error(&R->a, "%s: %s", limit_source(R),
+                                   e.message);
+    }
     R->o.stress = lim;
     R->po.stress = lim;
     for (int k = 0; k < 2; k++)
@@ -846,10 +949,13 @@ static void profile_one(ballast_run *R, const char *what, const char *head,
         P->in[k] = (drawbar_contact_input){NAN, NAN, NAN, NAN, NAN};
         for (int i = 0; i < R->nz; i++)
             P->sigma[k][i] = P->ratio[k][i] = NAN;
-        drawbar_axle_compaction_profile(t, ref, k, &R->o.tyre_table[k], 0.0,
-                                        R->v, R->sigma_max, R->pz, R->nz,
-                                        P->sigma[k], P->ratio[k], &P->in[k],
-                                        NULL);
+        if (drawbar_axle_compaction_profile(t, ref, k, &R->o.tyre_table[k],
+                                            0.0, R->v, 0.0, R->pz, R->nz,
+                                            P->sigma[k], P->ratio[k],
+                                            &P->in[k], NULL)
+            != DRAWBAR_EINVAL) /* each depth against its own strength */
+            drawbar_compaction_risk(&R->strength, R->pz, P->sigma[k], R->nz,
+                                    P->ratio[k], NULL);
     }
 }
 
@@ -1093,11 +1199,18 @@ static void profile_rows(const ballast_run *R)
  * depth with stress / limit > 1, as the web page lists it). */
 static void profile_risk(const ballast_run *R)
 {
-    printf("  compaction risk, the stress above the soil strength "
-           "(%s) of %.1f kPa, from %.3g m down to:\n",
-           R->est.given ? "estimated, Saffih-Hdadi et al. 2009"
-                        : "--max-subsoil-stress",
-           R->sigma_max * 1e-3, R->pz[0]);
+    if (per_horizon(R))
+        printf("  compaction risk, the stress above the soil strength of "
+               "its depth's horizon (%s), from %.3g m down to:\n",
+               R->lim_from == LIM_LIST ? "--soil-strength"
+                                       : "[ballast] soil_strength",
+               R->pz[0]);
+    else
+        printf("  compaction risk, the stress above the soil strength "
+               "(%s) of %.1f kPa, from %.3g m down to:\n",
+               R->est.given ? "estimated, Saffih-Hdadi et al. 2009"
+                            : "--max-subsoil-stress",
+               R->sigma_max * 1e-3, R->pz[0]);
     for (int j = 0; j < R->nprof; j++) {
         const ballast_profile *P = &R->prof[j];
         int deep[2] = {-1, -1};
@@ -1133,16 +1246,19 @@ static void profile_report(const ballast_run *R)
            R->have_pres ? "; advised p.: the advised tyre pressures" : "",
            R->r.front.useful || R->r.rear.useful
                ? "; front/rear +M kg: the advised ballast move" : "");
-    if (R->sigma_max > 0.0)
+    if (per_horizon(R))
+        printf("; *: stress / the strength of the depth's horizon above 1, "
+               "at risk");
+    else if (R->sigma_max > 0.0)
         printf("; *: stress / %.1f kPa above 1, at risk", R->sigma_max * 1e-3);
     printf(")\n");
     if (R->sigma_max > 0.0)
         profile_risk(R);
     else
         printf("  (give --max-subsoil-stress S, the soil's strength "
-               "(precompression stress, e.g. 80kPa), or --texture-eu, "
-               "--bulk-density and --water-content to estimate it, for the "
-               "risk per depth)\n");
+               "(precompression stress, e.g. 80kPa), --soil-strength per "
+               "horizon, or --texture-eu, --bulk-density and --water-content "
+               "to estimate it, for the risk per depth)\n");
 }
 
 static void ballast_text(const ballast_run *R)

@@ -1003,3 +1003,44 @@ void cli_strength_source(const cli_strength *s, char *text, size_t n)
              drawbar_texture_eu_name(s->cls), soil, s->rho_d * 1e-3,
              100.0 * s->w);
 }
+
+int cli_soil_strength_option(cli_args *a, const char *text,
+                             drawbar_soil_strength *s)
+{
+    drawbar_error e = DRAWBAR_ERROR_INIT;
+    if (drawbar_soil_strength_parse(text, s, &e) != DRAWBAR_OK)
+        return cli_usage_error(a, "--soil-strength: %s (give horizons "
+                               "BOTTOM:STRENGTH or BOTTOM:CLASS:DENSITY:WATER, "
+                               "the last without BOTTOM: to reach down, e.g. "
+                               "0.3m:40kPa,fine:1.5g/cm3:20%%)", e.message);
+    return -1;
+}
+
+void cli_horizons_text(const drawbar_soil_strength *s, char *text, size_t n)
+{
+    size_t k = 0;
+    text[0] = '\0';
+    for (int i = 0; i < s->n && k < n; i++) {
+        const drawbar_horizon *h = &s->h[i];
+        double top = i ? s->h[i - 1].bottom : 0.0;
+        char where[64], src[160];
+        if (h->bottom > 0.0 && i == 0)
+            snprintf(where, sizeof where, "0-%.2f m", h->bottom);
+        else if (h->bottom > 0.0)
+            snprintf(where, sizeof where, "%.2f-%.2f m", top, h->bottom);
+        else if (i == 0)
+            snprintf(where, sizeof where, "every depth");
+        else
+            snprintf(where, sizeof where, "below %.2f m", top);
+        if (h->texture)
+            snprintf(src, sizeof src, "Saffih-Hdadi et al. 2009, %s, %.2f "
+                     "g/cm3, %.3g %% water; a surface-layer relation",
+                     drawbar_texture_eu_name(h->texture), h->rho_d * 1e-3,
+                     100.0 * h->w);
+        else
+            snprintf(src, sizeof src, "given");
+        int w = snprintf(text + k, n - k, "%s%s: %.1f kPa (%s)", i ? "; " : "",
+                         where, h->sigma_pc * 1e-3, src);
+        k += w > 0 ? (size_t)w : 0;
+    }
+}

@@ -1,9 +1,10 @@
 /*
  * cmd_compaction.c -- "drawbar compaction": the vertical stress below one
  * wheel of each axle at its static load, per depth, and the compaction
- * risk against the soil's precompression stress as the compaction tools
- * (Terranimo, SoilFlex) present it (doc/model.md section 16, (S.9):
- * drawbar_axle_compaction_profile).
+ * risk against the soil's precompression stress of each depth's horizon
+ * as the compaction tools (Terranimo, SoilFlex) present it (doc/model.md
+ * section 16, (S.9): drawbar_axle_compaction_profile for the stresses,
+ * drawbar_compaction_risk against the drawbar_soil_strength).
  *
  * The pressures are those of the advice's stress (drawbar_axle_contact_input):
  * the tyre's given pressure, else its operating pressure, else the
@@ -42,10 +43,19 @@ static const char compaction_usage[] =
     "                          (the range the compaction tools show)\n"
     "  --concentration V       Soehne's concentration factor, (1, 20]\n"
     "                          (default 4.5; 3 wet .. 6 dry soil)\n"
-    "  --precompression-stress S  the soil's strength (80kPa, 0.8bar): adds\n"
-    "                          the risk = stress / S per depth and axle\n"
+    "  --soil-strength LIST    the soil's strength per horizon, from the\n"
+    "                          surface down: BOTTOM:S or BOTTOM:CLASS:D:W\n"
+    "                          (estimated as below), ',' between horizons,\n"
+    "                          the last without BOTTOM: reaching down, e.g.\n"
+    "                          0.3m:40kPa,fine:1.5g/cm3:20%%; a depth on a\n"
+    "                          boundary is the upper horizon's; the risk per\n"
+    "                          depth = stress / that depth's strength\n"
     "                          (default: the tractor file's [ballast]\n"
-    "                          max_subsoil_stress, else no risk)\n"
+    "                          soil_strength, else its max_subsoil_stress,\n"
+    "                          else no risk)\n"
+    "  --precompression-stress S  one strength at every depth (80kPa,\n"
+    "                          0.8bar): the risk = stress / S per depth and\n"
+    "                          axle; not with --soil-strength\n"
     "  --texture-eu CLASS      instead of S, estimate it (Saffih-Hdadi et al.\n"
     "                          2009): the texture class coarse, medium,\n"
     "                          'medium fine', fine, 'very fine' (European /\n"
@@ -75,26 +85,32 @@ static const char compaction_usage[] =
     "the recommended one (the least that carries the wheel load), as the\n"
     "subsoil stress of 'drawbar ballast'.  The soil preset does not enter.\n"
     "\n"
-    "The estimated strength is one value, applied at every depth as S is;\n"
+    "The estimated strength of --texture-eu is one value, applied at every\n"
+    "depth as S is (for a topsoil and a subsoil give --soil-strength):\n"
     "the relation was fitted on surface layers (doc/model.md (S.10)-(S.15)),\n"
     "so below them it is an extrapolation.\n"
     "\n"
     "Exit status: 0 ok, 2 bad input (also a tyre table that cannot carry the\n"
     "wheel load), 5 output cannot be written.\n";
 
-/* Where the precompression stress came from. */
-enum pc_source { PC_NONE, PC_GIVEN, PC_ESTIMATE, PC_FILE };
+/* Where the strength came from: none, --precompression-stress, the
+ * estimate, [ballast] max_subsoil_stress, --soil-strength, [ballast]
+ * soil_strength. */
+enum pc_source { PC_NONE, PC_GIVEN, PC_ESTIMATE, PC_FILE, PC_LIST,
+                 PC_FILE_LIST };
 
 typedef struct {
     cli_args a;
     cli_setup setup;
     cli_common shared; /* --format, --plot */
-    const char *depths_arg, *conc_arg, *pc_arg, *table_arg[2];
+    const char *depths_arg, *conc_arg, *pc_arg, *table_arg[2], *hz_arg;
     double z[CLI_MAX_DEPTHS];
     int nz;
-    double v, sigma_pc; /* factor; precompression stress, Pa (0: none) */
+    double v;           /* Soehne's factor */
+    drawbar_soil_strength strength; /* per horizon (n 0: not known) */
+    double S[CLI_MAX_DEPTHS]; /* the strength at each depth, Pa */
     cli_strength est;   /* --texture-eu ... : the strength estimated */
-    int pc_from;        /* where sigma_pc came from: enum pc_source */
+    int pc_from;        /* where the strength came from: enum pc_source */
     drawbar_tyre_load_table table[2];
     drawbar_contact_input in[2]; /* each axle's contact input as used */
     drawbar_contact c[2];
@@ -107,6 +123,7 @@ static const cli_opt compaction_opts[] = {
     CLI_VALUE("--depths", compaction_run, depths_arg),
     CLI_VALUE("--concentration", compaction_run, conc_arg),
     CLI_VALUE("--precompression-stress", compaction_run, pc_arg),
+    CLI_VALUE("--soil-strength", compaction_run, hz_arg),
     CLI_VALUE("--texture-eu", compaction_run, est.texture_arg),
     CLI_VALUE("--clay", compaction_run, est.clay_arg),
     CLI_VALUE("--sand", compaction_run, est.sand_arg),
@@ -137,34 +154,62 @@ static int check_compaction_args(void *state)
                                    R->conc_arg);
         R->v = v;
     }
-    R->sigma_pc = 0.0;
+    drawbar_soil_strength_init(&R->strength);
     R->pc_from = PC_NONE;
+    if (R->hz_arg && R->pc_arg)
+        return cli_usage_error(&R->a, "--soil-strength and "
+                               "--precompression-stress: give the strength "
+                               "per horizon or one strength at every depth, "
+                               "not both");
     if ((st = cli_strength_option(&R->a, &R->est,
-                                  R->pc_arg ? "--precompression-stress"
-                                            : NULL)) >= 0)
+                                  R->pc_arg   ? "--precompression-stress"
+                                  : R->hz_arg ? "--soil-strength"
+                                              : NULL)) >= 0)
         return st;
+    /* the shorthands: one horizon reaching down */
     if (R->est.given) {
-        R->sigma_pc = R->est.sigma_pc;
         R->pc_from = PC_ESTIMATE;
+        return drawbar_soil_strength_add_estimate(&R->strength, 0.0,
+                                                  R->est.cls, R->est.rho_d,
+                                                  R->est.w, NULL)
+                   ? CLI_EXIT_INTERNAL /* checked by cli_strength_option */
+                   : -1;
     }
     if (R->pc_arg) {
+        double S = 0.0;
         R->pc_from = PC_GIVEN;
-        return cli_positive_option(&R->a, "--precompression-stress", R->pc_arg,
-                                   "pressure", &R->sigma_pc);
+        if ((st = cli_positive_option(&R->a, "--precompression-stress",
+                                      R->pc_arg, "pressure", &S)) >= 0)
+            return st;
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        if (drawbar_soil_strength_add(&R->strength, 0.0, S, &e))
+            return cli_usage_error(&R->a, "--precompression-stress: %s",
+                                   e.message);
+        return -1;
+    }
+    if (R->hz_arg) {
+        R->pc_from = PC_LIST;
+        return cli_soil_strength_option(&R->a, R->hz_arg, &R->strength);
     }
     return -1;
 }
 
 /* The tyre tables: the tractor file's [ballast] ones, then the options;
- * without a strength option the file's [ballast] max_subsoil_stress as
- * the strength. */
+ * without a strength option the file's [ballast] soil_strength, else its
+ * max_subsoil_stress as the strength. */
 static int compaction_tables(void *state)
 {
     compaction_run *R = state;
+    const drawbar_ballast_file *fb = &R->setup.ballast;
     if (R->pc_from == PC_NONE && R->setup.has_ballast
-        && R->setup.ballast.has_max_subsoil_stress
-        && R->setup.ballast.max_subsoil_stress > 0.0) {
-        R->sigma_pc = R->setup.ballast.max_subsoil_stress;
+        && fb->has_soil_strength) {
+        R->strength = fb->soil_strength;
+        R->pc_from = PC_FILE_LIST;
+    } else if (R->pc_from == PC_NONE && R->setup.has_ballast
+               && fb->has_max_subsoil_stress
+               && fb->max_subsoil_stress > 0.0) {
+        drawbar_soil_strength_add(&R->strength, 0.0, fb->max_subsoil_stress,
+                                  NULL);
         R->pc_from = PC_FILE;
     }
     drawbar_ballast_options bo;
@@ -197,16 +242,41 @@ static int overloaded(const compaction_run *R, int k)
     return CLI_EXIT_USAGE;
 }
 
-/* Each axle's profile and Keller contact: -1, else the exit status. */
+/* The name of the strength's source in messages. */
+static const char *strength_name(const compaction_run *R)
+{
+    return R->pc_from == PC_LIST ? "--soil-strength"
+           : R->pc_from == PC_FILE_LIST
+               ? "soil_strength ([ballast] of the tractor file)"
+               : "the strength";
+}
+
+/* Each axle's profile (the stresses) and Keller contact, then the risk
+ * against each depth's strength (drawbar_compaction_risk): -1, else the
+ * exit status. */
 static int compaction_compute(void *state)
 {
     compaction_run *R = state;
     const drawbar_tractor *t = &R->setup.tractor;
+    for (int i = 0; i < R->nz; i++) { /* every depth inside the horizons */
+        drawbar_error e = DRAWBAR_ERROR_INIT;
+        R->S[i] = NAN;
+        if (R->strength.n > 0
+            && drawbar_soil_strength_at(&R->strength, R->z[i], &R->S[i], &e))
+            return cli_usage_error(&R->a, "%s: %s", strength_name(R),
+                                   e.message + (strncmp(e.message, "z: ", 3)
+                                                    ? 0 : 3));
+    }
     for (int k = 0; k < 2; k++) {
         drawbar_error e = DRAWBAR_ERROR_INIT;
         int rc = drawbar_axle_compaction_profile(
-            t, NULL, k, &R->table[k], 0.0, R->v, R->sigma_pc, R->z, R->nz,
+            t, NULL, k, &R->table[k], 0.0, R->v, 0.0, R->z, R->nz,
             R->sigma[k], R->ratio[k], &R->in[k], &e);
+        if (rc == DRAWBAR_OK || rc == DRAWBAR_ERANGE) {
+            int rr = drawbar_compaction_risk(&R->strength, R->z, R->sigma[k],
+                                             R->nz, R->ratio[k], &e);
+            rc = rr ? rr : rc;
+        }
         if (rc == DRAWBAR_ERANGE && R->table[k].npoints > 0)
             return overloaded(R, k);
         if (rc == DRAWBAR_OK)
@@ -255,10 +325,20 @@ static void risk_cell(double ratio, int last)
     printf("  %6.2f%s", ratio, ratio > 1.0 ? " *" : last ? "" : "  ");
 }
 
-/* The strength's line: its value and where it came from. */
+/* The strength's line: its value and where it came from; per horizon
+ * the horizons. */
 static void strength_line(const compaction_run *R)
 {
     char src[256];
+    if (R->pc_from == PC_LIST || R->pc_from == PC_FILE_LIST) {
+        char hz[1024];
+        cli_horizons_text(&R->strength, hz, sizeof hz);
+        printf("  soil strength per horizon (%s): %s\n",
+               R->pc_from == PC_LIST ? "--soil-strength"
+                                     : "the tractor file's [ballast] "
+                                       "soil_strength", hz);
+        return;
+    }
     switch (R->pc_from) {
     case PC_ESTIMATE:
         cli_strength_source(&R->est, src, sizeof src);
@@ -271,42 +351,50 @@ static void strength_line(const compaction_run *R)
         snprintf(src, sizeof src, "given, --precompression-stress");
     }
     printf("  soil strength: precompression stress %.1f kPa (%s), the same at "
-           "every depth%s\n", R->sigma_pc * 1e-3, src,
+           "every depth%s\n", R->strength.h[0].sigma_pc * 1e-3, src,
            R->pc_from == PC_ESTIMATE ? ": below the surface layer an "
                                        "extrapolation" : "");
 }
 
 static void compaction_text(const compaction_run *R)
 {
-    int risk = R->sigma_pc > 0.0;
+    int risk = R->strength.n > 0;
+    int per = R->pc_from == PC_LIST || R->pc_from == PC_FILE_LIST;
     printf("drawbar compaction: tractor %s, one wheel of each axle at its "
            "static load\n\n", R->setup.tractor_arg);
     for (int k = 0; k < 2; k++)
         axle_header(R, k);
     if (risk)
         strength_line(R);
-    printf("\n  %8s  %11s  %11s%s\n", "depth", "sigma_front", "sigma_rear",
-           risk ? "  risk_f    risk_r" : "");
+    printf("\n  %8s  %11s  %11s%s%s\n", "depth", "sigma_front", "sigma_rear",
+           risk ? "  risk_f    risk_r" : "", per ? "    strength" : "");
     for (int i = 0; i < R->nz; i++) {
         printf("  %6.3f m  %7.1f kPa  %7.1f kPa", R->z[i],
                R->sigma[0][i] * 1e-3, R->sigma[1][i] * 1e-3);
         if (risk) {
             risk_cell(R->ratio[0][i], 0);
-            risk_cell(R->ratio[1][i], 1);
+            risk_cell(R->ratio[1][i], !per);
         }
+        if (per)
+            printf("  %6.1f kPa", R->S[i] * 1e-3);
         printf("\n");
     }
     printf("  (sigma: vertical stress below the centre of one wheel, Keller "
            "2005 contact, Soehne v = %.2g", R->v);
-    if (risk)
+    if (risk && per)
+        printf("; risk = sigma / the strength of the depth's horizon (a depth "
+               "on a boundary: the upper one's), *: above 1, the soil at that "
+               "depth at risk of compaction");
+    else if (risk)
         printf("; risk = sigma / precompression stress %.1f kPa, *: above 1, "
-               "the soil at that depth at risk of compaction", R->sigma_pc
-               * 1e-3);
+               "the soil at that depth at risk of compaction",
+               R->strength.h[0].sigma_pc * 1e-3);
     printf("; doc/model.md section 16, (S.1)-(S.9))\n");
     if (!risk)
-        printf("  (give --precompression-stress S, the soil's strength, or "
-               "--texture-eu, --bulk-density and --water-content to estimate "
-               "it, for the risk per depth)\n");
+        printf("  (give --precompression-stress S, the soil's strength, "
+               "--soil-strength per horizon, or --texture-eu, --bulk-density "
+               "and --water-content to estimate it, for the risk per "
+               "depth)\n");
 }
 
 /* One CSV cell: x as %.6g, or empty when not finite; then sep. */
@@ -320,20 +408,23 @@ static void csv_cell(double x, char sep)
     printf("%s%c", buf, sep);
 }
 
-/* --format csv: one row per depth; risk empty without S. */
+/* --format csv: one row per depth; risk and the depth's strength empty
+ * without one. */
 static void compaction_csv(const compaction_run *R)
 {
-    printf("z_m,sigma_front_kPa,sigma_rear_kPa,risk_front,risk_rear\n");
+    printf("z_m,sigma_front_kPa,sigma_rear_kPa,risk_front,risk_rear,"
+           "strength_kPa\n");
     for (int i = 0; i < R->nz; i++) {
         csv_cell(R->z[i], ',');
         csv_cell(R->sigma[0][i] * 1e-3, ',');
         csv_cell(R->sigma[1][i] * 1e-3, ',');
         csv_cell(R->ratio[0][i], ',');
-        csv_cell(R->ratio[1][i], '\n');
+        csv_cell(R->ratio[1][i], ',');
+        csv_cell(R->S[i] * 1e-3, '\n');
     }
 }
 
-/* --plot: the two profiles and the precompression stress. */
+/* --plot: the two profiles and the strength per horizon (a step line). */
 static int compaction_plot(const compaction_run *R)
 {
     char name[256], title[384], lbl[2][96], err[512];
@@ -347,7 +438,7 @@ static int compaction_plot(const compaction_run *R)
     const char *const labels[2] = {lbl[0], lbl[1]};
     fflush(stdout);
     if (cli_plot_compaction(R->shared.plot, R->z, R->nz, sigma, labels,
-                            R->sigma_pc, title, err, sizeof err) != 0) {
+                            &R->strength, title, err, sizeof err) != 0) {
         cli_error_msg("%s", err);
         return CLI_EXIT_WRITE;
     }

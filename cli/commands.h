@@ -419,6 +419,19 @@ int cli_strength_option(cli_args *a, cli_strength *s,
  * relation" (with the clay and sand when the class came from them). */
 void cli_strength_source(const cli_strength *s, char *text, size_t n);
 
+/* --soil-strength LIST (drawbar compaction, drawbar ballast): the soil's
+ * strength per horizon (drawbar_soil_strength_parse) into *s.  Returns -1
+ * to go on, else the exit status (the usage message "--soil-strength:
+ * why" printed). */
+int cli_soil_strength_option(cli_args *a, const char *text,
+                             drawbar_soil_strength *s);
+
+/* The horizons of *s for the report: "0-0.30 m: 40.0 kPa (given); below
+ * 0.30 m: 144.2 kPa (Saffih-Hdadi et al. 2009, fine, 1.50 g/cm3, 15 %
+ * water; a surface-layer relation)"; one horizon without a bottom "every
+ * depth: 80.0 kPa (given)". */
+void cli_horizons_text(const drawbar_soil_strength *s, char *text, size_t n);
+
 /* The curve commands' --points (2..1e6; default 51 when points_arg is
  * NULL) into *npoints.  Returns -1 to go on, else the exit status (a usage
  * message printed). */

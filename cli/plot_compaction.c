@@ -25,11 +25,19 @@ static void set_colours(void)
     cli_plot_palette(rgb, C_N, C_N);
 }
 
-/* The stress axis' upper end (kPa): the largest stress or sigma_pc. */
-static double stress_extent(const double *const sigma[2], int nz,
-                            double sigma_pc)
+/* The number of horizons of the strength (0: not known). */
+static int horizons(const drawbar_soil_strength *s)
 {
-    double m = 1e-3 * sigma_pc;
+    return s && s->n > 0 ? s->n : 0;
+}
+
+/* The stress axis' upper end (kPa): the largest stress or strength. */
+static double stress_extent(const double *const sigma[2], int nz,
+                            const drawbar_soil_strength *s)
+{
+    double m = 0.0;
+    for (int i = 0; i < horizons(s); i++)
+        m = fmax(m, 1e-3 * s->h[i].sigma_pc);
     for (int k = 0; k < 2; k++)
         for (int i = 0; i < nz; i++)
             if (isfinite(sigma[k][i]))
@@ -52,13 +60,36 @@ static void curve(const double *z, const double *sigma, int nz, int colour,
     plpoin(m, x, y, 17);
 }
 
+/* The strength's step line from the surface to zhi (or the last bottom):
+ * each horizon's stress from its top to its bottom, joined at the
+ * boundaries. */
+static void strength_steps(const drawbar_soil_strength *s, double zhi)
+{
+    PLFLT x[2 * DRAWBAR_HORIZONS_MAX], y[2 * DRAWBAR_HORIZONS_MAX];
+    int m = 0;
+    double top = 0.0;
+    for (int i = 0; i < horizons(s) && top < zhi; i++) {
+        double bot = s->h[i].bottom > 0.0 ? fmin(s->h[i].bottom, zhi) : zhi;
+        x[m] = x[m + 1] = 1e-3 * s->h[i].sigma_pc;
+        y[m] = top;
+        y[m + 1] = bot;
+        m += 2;
+        top = bot;
+    }
+    cli_plot_line(x, y, m, C_LIMIT, 2.0, 2);
+}
+
 /* The legend below the frame (the stress axis is on top): the two axles
- * side by side, the precompression stress's entry under them when given. */
-static void legend(const char *const labels[2], double sigma_pc)
+ * side by side, the strength's entry under them when known. */
+static void legend(const char *const labels[2], const drawbar_soil_strength *s)
 {
     char pc[96];
-    snprintf(pc, sizeof pc, "precompression stress %.0f kPa",
-             1e-3 * sigma_pc);
+    if (horizons(s) == 1)
+        snprintf(pc, sizeof pc, "precompression stress %.0f kPa",
+                 1e-3 * s->h[0].sigma_pc);
+    else
+        snprintf(pc, sizeof pc, "precompression stress per horizon, "
+                 "%d horizons", horizons(s));
     const char *const text[3] = {labels[0], labels[1], pc};
     static const int col[3] = {C_FRONT, C_REAR, C_LIMIT};
     static const int sty[3] = {1, 1, 2};
@@ -66,7 +97,7 @@ static void legend(const char *const labels[2], double sigma_pc)
     plvpor(0.11, 0.99, 0.02, 0.09);
     plwind(0.0, 1.0, 0.0, 2.0);
     plschr(0.0, 0.85);
-    for (int i = 0; i < (sigma_pc > 0.0 ? 3 : 2); i++) {
+    for (int i = 0; i < (horizons(s) ? 3 : 2); i++) {
         PLFLT lx[2] = {at[i][0], at[i][0] + 0.06}, ly[2] = {at[i][1], at[i][1]};
         cli_plot_line(lx, ly, 2, col[i], 2.5, sty[i]);
         plcol0(C_FG);
@@ -92,23 +123,22 @@ static void frame(double xhi, double zhi, const char *title)
 }
 
 static void draw(const double *z, int nz, const double *const sigma[2],
-                 const char *const labels[2], double sigma_pc,
+                 const char *const labels[2], const drawbar_soil_strength *s,
                  const char *title, PLFLT *x, PLFLT *y)
 {
     double zhi = ceil(z[nz - 1] * 10.0 + 0.5) / 10.0;
-    frame(stress_extent(sigma, nz, sigma_pc), zhi, title);
+    frame(stress_extent(sigma, nz, s), zhi, title);
     for (int k = 0; k < 2; k++)
         curve(z, sigma[k], nz, k ? C_REAR : C_FRONT, x, y);
-    if (sigma_pc > 0.0) {
-        PLFLT lx[2] = {1e-3 * sigma_pc, 1e-3 * sigma_pc}, ly[2] = {0.0, zhi};
-        cli_plot_line(lx, ly, 2, C_LIMIT, 2.0, 2);
-    }
-    legend(labels, sigma_pc);
+    if (horizons(s))
+        strength_steps(s, zhi);
+    legend(labels, s);
 }
 
 int cli_plot_compaction(const char *path, const double *z, int nz,
                         const double *const sigma[2],
-                        const char *const labels[2], double sigma_pc,
+                        const char *const labels[2],
+                        const drawbar_soil_strength *strength,
                         const char *title, char *err, size_t errlen)
 {
     PLFLT *x = cli_plot_arrays((size_t)nz, 2, err, errlen);
@@ -119,7 +149,7 @@ int cli_plot_compaction(const char *path, const double *z, int nz,
         free(x);
         return -1;
     }
-    draw(z, nz, sigma, labels, sigma_pc, title, x, x + nz);
+    draw(z, nz, sigma, labels, strength, title, x, x + nz);
     free(x);
     return cli_plot_end(&o, err, errlen);
 }
