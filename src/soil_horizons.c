@@ -372,7 +372,7 @@ static void exact(char *buf, size_t len, size_t *k, double x, double scale,
     *k += (size_t)(w > 0 ? w : 0);
 }
 
-/* s (size_t) more bytes of literal text. */
+/* The literal text s appended to buf at *k. */
 static void lit(char *buf, size_t len, size_t *k, const char *s)
 {
     int w = snprintf(buf + *k, *k < len ? len - *k : 0, "%s", s);
@@ -384,7 +384,7 @@ int drawbar_soil_strength_format(const drawbar_soil_strength *s, char *buf,
 {
     if (buf && len)
         buf[0] = '\0';
-    if (!buf || drawbar_soil_strength_check(s, NULL))
+    if (!buf || !len || drawbar_soil_strength_check(s, NULL))
         return -1;
     size_t k = 0;
     for (int i = 0; i < s->n; i++) {
@@ -411,7 +411,8 @@ int drawbar_soil_strength_format(const drawbar_soil_strength *s, char *buf,
         exact(buf, len, &k, h->w, 0.01, "%", "ratio");
     }
     if (k >= len) {
-        buf[0] = '\0';
+        if (len)
+            buf[0] = '\0';
         return -1;
     }
     return (int)k;

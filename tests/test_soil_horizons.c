@@ -153,6 +153,8 @@ static void test_round_trip(void **state)
                                                                  ? (size_t)n1
                                                                  : 8), -1);
         assert_string_equal(small, "");
+        assert_int_equal(drawbar_soil_strength_format(&a, small, 0), -1);
+        assert_int_equal(drawbar_soil_strength_format(&a, NULL, 8), -1);
     }
     drawbar_soil_strength none;
     drawbar_soil_strength_init(&none);
