@@ -60,7 +60,19 @@ const FIELDS = [
     help: 'The dry soil\u2019s mass per volume: typically 1.2 (freshly tilled) to 1.6 g/cm3 (compacted), about 1.4 g/cm3 in an arable topsoil.' },
   { id: 'water_content', box: 'strength', key: 'water_content', label: 'Water content', u: ['%', '%'], def: 0.18,
     help: 'Gravimetric: the mass of water per mass of dry soil, e.g. 10 % (dry) to 30 % (wet) in a loam.' },
+  // a topsoil and a subsoil (dbw_update's layered, top_depth, sub_*): the library's horizons
+  { id: 'top_depth', box: 'layers', key: 'bottom', label: 'Topsoil down to', u: ['m', 'in'], def: 0.3,
+    help: 'The depth of the topsoil’s lower boundary (the plough layer: typically 0.25 to 0.35 m); a depth on it counts as topsoil.' },
+  { id: 'sub_given', box: 'subgiven', key: 'sigma_pc', label: 'Subsoil strength', u: ['kPa', 'psi'] },
+  { id: 'sub_texture', box: 'subsoil', key: 'texture', label: 'Subsoil texture', select: [], def: 'medium' },
+  { id: 'sub_bulk_density', box: 'subsoil', key: 'bulk_density', label: 'Subsoil dry bulk density', u: ['g/cm3', 'g/cm3'], def: 1500 },
+  { id: 'sub_water_content', box: 'subsoil', key: 'water_content', label: 'Subsoil water content', u: ['%', '%'], def: 0.2 },
 ];
+/* the library's keys of a horizon's error (dbw_update's strength_error,
+ * strength_horizon 0 topsoil, 1 subsoil) to fields; a topsoil given is
+ * typed beside the table into the limit's field */
+const HORIZON_KEYS = [{ bottom: 'top_depth', sigma_pc: 'max_sigma', texture: 'texture', bulk_density: 'bulk_density', water_content: 'water_content' },
+  { bottom: 'top_depth', sigma_pc: 'sub_given', texture: 'sub_texture', bulk_density: 'sub_bulk_density', water_content: 'sub_water_content' }];
 /* library keys (of errors) to fields */
 const KEYMAP = { W: 'mass', mass: 'mass', K_M: 'front_share', front_axle_share: 'front_share',
   B: 'B', h: 'h', L: 'L', lead: 'L', eta_tr: 'eta_tr', r_f: 'r_f', r_r: 'r_r', b_f: 'b_f', b_r: 'b_r',
@@ -92,6 +104,10 @@ const imperial = () => document.querySelector('input[name=units]:checked').value
 const unitOf = (f) => f.u ? f.u[imperial() ? 1 : 0] : '';
 /* the soil strength of the compaction risk: given (the subsoil stress limit) or estimated from the soil */
 const estimating = () => document.querySelector('input[name=strength]:checked').value === 'estimate';
+/* a topsoil and a subsoil, the subsoil's strength estimated */
+const layered = () => $('layered').checked;
+const subEstimating = () => document.querySelector('input[name=sub_strength]:checked').value === 'estimate';
+const STRENGTH_BOXES = ['strength', 'layers', 'subgiven', 'subsoil'];
 
 /* a display number: up to 6 significant digits, no trailing zeros */
 function fmt(v, digits = 6) {
@@ -199,7 +215,8 @@ function tractorFile() {
     for (const f of FIELDS) {
       if (f.sec !== sec) continue;
       // estimated, the soil's strength replaces the limit typed (dbw_update)
-      if (f.id === 'max_sigma' && estimating()) continue;
+      // so does the strength at 0.5 m of a topsoil and a subsoil
+      if (f.id === 'max_sigma' && (estimating() || layered())) continue;
       const v = valueText(f);
       if (v === '') continue;
       lines.push(f.key + ' = ' + v); fld.push(f.id);
@@ -249,6 +266,10 @@ function plainMessage(id, e) {
   if (e.key && m.startsWith(e.key + ': ')) m = m.slice(e.key.length + 2);
   if (!f || !f.u || f.text) return m;
   const u = unitOf(f);
+  // a topsoil depth of 0: the library's horizon without a bottom (to any depth), then the subsoil below it
+  if (id === 'top_depth' && /which has no bottom/.test(m)) return fmt(Number(e.value) / SI[u], 4) + ' ' + u + ' is not below the surface: give the topsoil’s lower boundary (' + m + ')';
+  // a horizon's own wording: "(horizon 2's bottom, below horizon 1's)"
+  if (id === 'top_depth' || id === 'sub_given') m = m.replace(/ \(the horizon's bottom below the surface; 0: none\)$/, '');
   if (/^(missing in |empty value)/.test(m)) return 'a value is needed here (in ' + u + ')';
   m = m.replace(/ is not a number \(expected [^)]*\)$/, ' is not a number: enter one in ' + u + ' (with a decimal point, e.g. 2.5)');
   m = m.replace(/ \(= [^)]*\)/, '');
@@ -311,11 +332,24 @@ function update() {
     fv('pull'), isImp ? implementFile() : '', fv('speed')];
   // the soil's strength: given (the limit's field, typed in either place)
   // or estimated from the soil, then it is the limit too (dbw_update)
-  const est = estimating(), soilArgs = [est ? $('texture').value : '', fv('bulk_density'), fv('water_content')];
+  // or a topsoil (so given or estimated) down to a depth on a subsoil of
+  // its own strength, each depth against its horizon's (the library's)
+  const est = estimating(), lay = layered(), subEst = subEstimating();
+  const soilArgs = [est ? $('texture').value : '', fv('bulk_density'), fv('water_content'),
+    lay ? 1 : 0, fv('top_depth'), fv('max_sigma'), subEst ? $('sub_texture').value : '', fv('sub_bulk_density'), fv('sub_water_content'), fv('sub_given')];
   $('strength-given-f').hidden = est;
   $('strength-fields').hidden = !est;
-  $('max_sigma').disabled = est;
-  $('max_sigma-help').textContent = est ? 'Now the soil strength estimated from the soil in the compaction section (shown there).' : FIELDS.find((f) => f.id === 'max_sigma').help;
+  $('layers-fields').hidden = !lay;
+  $('top-head').hidden = !lay;
+  $('subsoil-box').hidden = !lay;
+  $('subgiven-fields').hidden = subEst;
+  $('subsoil-fields').hidden = !subEst;
+  $('strength_given-f-label').textContent = lay ? 'Topsoil strength' : 'Soil strength (blank: not known)';
+  $('strength_given-help').textContent = lay ? 'The topsoil’s precompression stress, e.g. 40 kPa for a loosened plough layer.'
+    : 'The same number as the subsoil stress limit in the ballast options: the advice keeps the stress at 0.5 m within it.';
+  $('max_sigma').disabled = est || lay;
+  $('max_sigma-help').textContent = lay ? 'Now the strength at 0.5 m of the topsoil and subsoil in the compaction section.'
+    : est ? 'Now the soil strength estimated from the soil in the compaction section (shown there).' : FIELDS.find((f) => f.id === 'max_sigma').help;
   if (document.activeElement !== $('strength_given')) $('strength_given').value = $('max_sigma').value;
   const json = lib.update(...args, 51, engineOf, fv('fuel_width'), fv('fuel_speed'), ...soilArgs);
   const ta = performance.now();
@@ -329,7 +363,10 @@ function update() {
   last = r;
   if (r.error) showError(r.error, tf);
   if (r.fuel_error) showError(r.fuel_error, tf);
-  if (r.strength_error) showError(r.strength_error, tf);
+  if (r.strength_error) {
+    const id = HORIZON_KEYS[r.strength_horizon || 0][r.strength_error.key];
+    if (!fieldMessage(id, plainMessage(id, r.strength_error))) showError(r.strength_error, tf);
+  }
   // the soil strength given here is the limit's field: its message here too
   if ($('max_sigma-msg').textContent) fieldMessage('strength_given', $('max_sigma-msg').textContent);
   render(r);
@@ -572,6 +609,14 @@ const over = (q) => q !== null && q > 1;
 const SOURCE = 'Saffih-Hdadi et al. (2009, Soil & Tillage Research 105, 96\u2013103)';
 function renderStrength(r) {
   const el = $('strength-note'), st = r.strength;
+  if (layered()) {
+    if (r.strength_error) { el.innerHTML = 'No soil strength: correct the value marked in red.'; return; }
+    if (!st || !st.horizons) { el.innerHTML = ''; return; }
+    el.innerHTML = horizonsText(st.horizons, true) + '. The strength at ' + Z(r.ballast_options ? r.ballast_options.stress_depth : 0.5) + ' ' + depthU() +
+      ', <strong id="strength-limit" data-v="' + st.sigma_pc + '">' + S(st.sigma_pc, 0) + '</strong>, is the subsoil stress limit of the ballast and tyre-pressure advice' +
+      (st.horizons.some((h) => h.texture) ? '; estimates by the relation of ' + SOURCE + ' for surface layers (deeper, an assumption)' : '') + '.';
+    return;
+  }
   if (!estimating()) {
     el.textContent = '';
     return;
@@ -583,6 +628,17 @@ function renderStrength(r) {
     ' for surface layers (a topsoil relation: deeper, an assumption). It is the soil strength of the whole page: the strength of the risk per depth and, in place of the one in the ballast options, the subsoil stress limit of the ballast and tyre-pressure advice.';
 }
 
+/* The horizons in words: "topsoil 40.0 kPa down to 0.3 m, subsoil 96.5 kPa
+ * below (estimated for a medium soil of 1.5 g/cm3 at 20 % water)". */
+function horizonsText(hs, soil) {
+  const names = hs.length === 2 ? ['topsoil', 'subsoil'] : hs.map((_, i) => 'horizon ' + (i + 1));
+  return hs.map((h, i) => '<span class="nw" data-horizon="' + i + '" data-v="' + h.sigma_pc + '">' + names[i] + ' ' + S(h.sigma_pc, 0) +
+    (h.bottom !== null ? ' down to ' + Z(h.bottom) + ' ' + depthU() : ' below') + '</span>' +
+    (soil && h.texture ? ' (estimated for a ' + h.texture + ' soil of ' + fmt(h.bulk_density / SI['g/cm3'], 4) + ' g/cm3 at ' + fmt(100 * h.water_content, 4) + ' % water)' : '')).join(', ');
+}
+/* a topsoil and a subsoil of their own strength (r.compaction.horizons) */
+const perHorizon = (c) => c && c.horizons && c.horizons.length > 1;
+
 /* The table: a row per depth, for a front and a rear wheel each option's
  * stress (its inflation pressure in the head), above the soil's strength
  * marked. */
@@ -590,7 +646,10 @@ function renderCompaction(r) {
   const el = $('compaction'), c = r.compaction;
   if (!c) { el.innerHTML = '<p class="caveat" id="compaction-none">No profile: no advice at this pull.</p>'; $('profile').innerHTML = ''; $('profile-notes').innerHTML = ''; return; }
   const opts = profileOptions(r), su = imperial() ? 'psi' : 'kPa', lim = c.sigma_pc > 0 ? c.sigma_pc : 0;
+  // the soil's strength per depth beside the depth, when it differs with depth
+  const sCol = perHorizon(c);
   let h = '<div class="scroll"><table id="cp-table"><tr><th rowspan="2" scope="col">depth, ' + depthU() + '</th>' +
+    (sCol ? '<th rowspan="2" scope="col">soil strength, ' + su + '</th>' : '') +
     AXLES.map(([a]) => '<th colspan="' + opts.length + '" scope="colgroup">below a ' + a + ' wheel, ' + su + '</th>').join('') + '</tr><tr>';
   for (const k of [0, 1]) for (const p of opts) {
     const ax = p.o.axle[k];
@@ -598,7 +657,8 @@ function renderCompaction(r) {
   }
   h += '</tr>';
   c.z.forEach((z, i) => {
-    h += '<tr data-z="' + z + '"><th scope="row">' + Z(z) + '</th>';
+    h += '<tr data-z="' + z + '"><th scope="row">' + Z(z) + '</th>' +
+      (sCol ? '<td class="S" id="cp-strength-' + i + '"' + (c.strength[i] !== null ? ' data-v="' + c.strength[i] + '">' + (c.strength[i] / SI[su]).toFixed(1) : '>–') + '</td>' : '');
     for (const k of [0, 1]) for (const p of opts) {
       const ax = p.o.axle[k], v = ax.sigma[i], q = ax.ratio[i];
       h += '<td id="cp-' + p.id + '-' + AXLES[k][0] + '-' + i + '"' + (over(q) ? ' class="risk"' : '') + (v !== null ? ' data-v="' + v + '"' : '') +
@@ -617,7 +677,7 @@ function renderCompaction(r) {
 function compactionNotes(r, opts, lim) {
   const c = r.compaction, su = imperial() ? 'psi' : 'kPa';
   let h;
-  if (lim > 0) {
+  if (lim > 0 || perHorizon(c)) {
     const parts = opts.map((p) => {
       const deep = AXLES.map(([a], k) => {
         const i = p.o.axle[k].ratio.map(over).lastIndexOf(true);
@@ -627,9 +687,12 @@ function compactionNotes(r, opts, lim) {
       return '<li data-option="' + p.id + '">' + p.what + ': ' + (none ? 'no depth at risk' : deep.join(', ')) + '</li>';
     });
     const est = r.strength && r.strength.source === 'estimate';
-    h = '<div id="cp-risk"><p>Compaction risk, the stress above the soil strength (precompression stress) of ' + S(lim, 0) +
-      (est ? ' <span id="cp-source">(estimated for a ' + r.strength.texture + ' soil after ' + SOURCE + ', a relation for surface layers)</span>' : '') +
+    h = '<div id="cp-risk"><p>Compaction risk, the stress above the soil strength (precompression stress) ' +
+      (perHorizon(c) ? 'of each depth’s layer, ' + horizonsText(c.horizons, false) + (c.horizons.some((x) => x.texture) ? ' <span id="cp-source">(estimates after ' + SOURCE + ', a relation for surface layers)</span>' : '')
+        : 'of ' + S(lim, 0) + (est ? ' <span id="cp-source">(estimated for a ' + r.strength.texture + ' soil after ' + SOURCE + ', a relation for surface layers)</span>' : '')) +
       ' (* in the table, shaded in the figure), from ' + Z(c.z[0]) + ' ' + depthU() + ' down to:</p><ul>' + parts.join('') + '</ul></div>';
+  } else if (layered()) {
+    h = '<p id="cp-risk">No risk shown: correct the topsoil’s or subsoil’s value marked in red.</p>';
   } else if (estimating()) {
     h = '<p id="cp-risk">No risk shown: the soil strength could not be estimated from the soil\u2019s values (see the message beside them).</p>';
   } else {
@@ -648,13 +711,23 @@ function drawProfile(r) {
   const opts = profileOptions(r), su = SI[imperial() ? 'psi' : 'kPa'], du = SI[depthU()], lim = c.sigma_pc > 0 ? c.sigma_pc : 0;
   const all = opts.flatMap((p) => p.o.axle.flatMap((a) => a.sigma.filter((v) => v !== null)));
   if (!all.length) { el.innerHTML = '<p class="caveat">No stress: the tyres\u2019 footprint cannot be computed from these inputs.</p>'; return; }
-  const xr = 1.08 * Math.max(...all, lim) / su, xstep = niceStep(xr / 6), x1 = Math.ceil(xr / xstep) * xstep;
+  // the strength per depth: one value (a vertical line), or a step per horizon
+  const steps = perHorizon(c) ? horizonSteps(c) : null;
+  const smax = steps ? Math.max(...steps.map((q) => q[2])) : lim;
+  const xr = 1.08 * Math.max(...all, smax) / su, xstep = niceStep(xr / 6), x1 = Math.ceil(xr / xstep) * xstep;
   const z0 = c.z[0] / du, z1 = c.z[c.z.length - 1] / du;
   const cf = chartFrame(el, 0, x1, z0, z1, (z1 - z0) / (c.z.length - 1), 'vertical stress, ' + (imperial() ? 'psi' : 'kPa'), 'depth, ' + depthU(),
     { down: true, aspect: 0.75, maxW: 520, ydigits: 3 });
   const X = (v) => cf.X(v / su), Y = (z) => cf.Y(z / du);
   let s = cf.s;
-  if (lim > 0) {
+  if (steps) {
+    // shaded right of the step line, the line down through the horizons
+    for (const [za, zb, v] of steps) s += '<rect x="' + X(v) + '" y="' + Y(za) + '" width="' + Math.max(0, cf.W - cf.R - X(v)) + '" height="' + (Y(zb) - Y(za)) + '" fill="#fbe3e0"/>';
+    const pts = steps.flatMap(([za, zb, v]) => [X(v).toFixed(1) + ',' + Y(za).toFixed(1), X(v).toFixed(1) + ',' + Y(zb).toFixed(1)]);
+    s += '<polyline class="strength-steps" data-v="' + steps.map((q) => q[2]).join(' ') + '" data-z="' + steps.map((q) => q[1]).join(' ') + '" fill="none" stroke="#8b1a10" stroke-width="2" points="' + pts.join(' ') + '"/>';
+    const v = steps[steps.length - 1][2], right = X(v) > cf.L + 0.6 * (cf.W - cf.L - cf.R);
+    s += '<text x="' + (X(v) + (right ? -4 : 4)) + '" y="' + (cf.H - cf.B - 6) + '" text-anchor="' + (right ? 'end' : 'start') + '" fill="#8b1a10">soil strength per layer</text>';
+  } else if (lim > 0) {
     s += '<rect x="' + X(lim) + '" y="' + cf.T + '" width="' + Math.max(0, cf.W - cf.R - X(lim)) + '" height="' + (cf.H - cf.B - cf.T) + '" fill="#fbe3e0"/>';
     s += '<line class="strength" data-v="' + lim + '" x1="' + X(lim) + '" x2="' + X(lim) + '" y1="' + cf.T + '" y2="' + (cf.H - cf.B) + '" stroke="#8b1a10" stroke-width="2"/>';
     const right = X(lim) > cf.L + 0.6 * (cf.W - cf.L - cf.R); // the label left of a line far right
@@ -671,8 +744,23 @@ function drawProfile(r) {
   const key = (p) => p.dash === '' ? '<span class="k" style="background:#333"></span>' : '<span class="k ' + (p.dash === '6 4' ? 'D' : 'O') + '"></span>';
   const item = (k, t) => '<span class="nw">' + k + t + '</span>';
   const items = AXLES.map(([a, col]) => item('<span class="k" style="background:' + col + '"></span>', a + ' wheel')).concat(opts.map((p) => item(key(p), p.what)));
-  if (lim > 0) items.push(item('<span class="k R"></span>', 'above the soil strength'), item('<span class="k X"></span>', 'at risk'));
+  if (lim > 0 || steps) items.push(item('<span class="k R"></span>', 'above the soil strength'), item('<span class="k X"></span>', 'at risk'));
   el.innerHTML = s + '</svg><p class="legend">' + items.join(' ') + '</p>';
+}
+
+/* The strength's steps within the figure's depths: [from, to (m), strength
+ * Pa] per horizon that reaches into z[0] .. z[n-1] (c.horizons, the
+ * library's). */
+function horizonSteps(c) {
+  const z0 = c.z[0], z1 = c.z[c.z.length - 1], out = [];
+  let top = 0;
+  for (const h of c.horizons) {
+    const bottom = h.bottom === null ? Infinity : h.bottom;
+    const a = Math.max(top, z0), b = Math.min(bottom, z1);
+    if (b > a) out.push([a, b, h.sigma_pc]);
+    top = bottom;
+  }
+  return out;
 }
 
 /* ---- the charts: inline SVG ------------------------------------------ */
@@ -788,6 +876,8 @@ function saveState() {
   q.set('engine', engineOf);
   for (const id of ['preset', 'soil', 'job']) q.set(id, $(id).value);
   q.set('strength', estimating() ? 'estimate' : 'given');
+  q.set('layered', layered() ? '1' : '');
+  q.set('sub_strength', subEstimating() ? 'estimate' : 'given');
   for (const f of FIELDS) {
     const el = $(f.id);
     if (el.dataset.si !== undefined && el.value.trim() === el.dataset.shown) q.set(f.id, '=' + el.dataset.si);
@@ -803,6 +893,8 @@ function loadState() {
   showUnits();
   for (const id of ['preset', 'soil', 'job']) if (q.has(id)) $(id).value = q.get(id);
   if (q.get('strength') === 'estimate') document.querySelector('input[name=strength][value=estimate]').checked = true;
+  $('layered').checked = q.get('layered') === '1';
+  if (q.get('sub_strength') === 'estimate') document.querySelector('input[name=sub_strength][value=estimate]').checked = true;
   engineOf = q.has('engine') ? q.get('engine') : $('preset').value;
   for (const f of FIELDS) {
     if (!q.has(f.id)) continue;
@@ -842,13 +934,14 @@ function switchUnits() {
 
 DrawbarModule().then((m) => {
   const sig = ['string', 'string', 'string', 'string', 'string', 'string', 'number'];
-  lib = { update: m.cwrap('dbw_update', 'string', sig.concat(['string', 'string', 'string', 'string', 'string', 'string'])),
-    tradeoff: m.cwrap('dbw_tradeoff', 'string', sig.concat(['string', 'string', 'string'])) };
+  const soilSig = ['string', 'string', 'string', 'number', 'string', 'string', 'string', 'string', 'string', 'string'];
+  lib = { update: m.cwrap('dbw_update', 'string', sig.concat(['string', 'string', 'string']).concat(soilSig)),
+    tradeoff: m.cwrap('dbw_tradeoff', 'string', sig.concat(soilSig)) };
   presets = JSON.parse(m.ccall('dbw_presets', 'string', [], []));
   $('version').textContent = presets.version;
   FIELDS.find((f) => f.id === 'wheel_model').select = presets.wheel_models.map((w) => [w, MODEL_TEXT[w] || w]);
   FIELDS.find((f) => f.id === 'tyre_contact').select = presets.tyre_contacts.map((c) => [c, CONTACT_TEXT[c] || c]);
-  FIELDS.find((f) => f.id === 'texture').select = presets.textures_eu.map((t) => [t, TEXTURE_TEXT[t] || t]);
+  for (const id of ['texture', 'sub_texture']) FIELDS.find((f) => f.id === id).select = presets.textures_eu.map((t) => [t, TEXTURE_TEXT[t] || t]);
   buildForm();
   const ps = $('preset');
   ps.add(new Option('(own values)', ''));
@@ -856,7 +949,7 @@ DrawbarModule().then((m) => {
   for (const s of presets.soils) $('soil').add(new Option(s.name + ' – ' + s.description, s.name));
   for (const k of Object.keys(DRAWBAR_IMPLEMENTS)) $('job').add(new Option('implement: ' + k.replace(/-/g, ' '), k));
   showUnits();
-  for (const f of FIELDS) if (f.box === 'strength') setSI(f, f.def);
+  for (const f of FIELDS) if (STRENGTH_BOXES.includes(f.box)) setSI(f, f.def);
   if (!loadState()) {
     ps.value = 'standard';
     for (const f of FIELDS) if (f.def !== undefined) setSI(f, f.def);
@@ -866,7 +959,8 @@ DrawbarModule().then((m) => {
   $('soil').addEventListener('change', schedule);
   $('job').addEventListener('change', () => { implementDefaults(); schedule(); });
   document.querySelectorAll('input[name=units]').forEach((r) => r.addEventListener('change', switchUnits));
-  document.querySelectorAll('input[name=strength]').forEach((r) => r.addEventListener('change', schedule));
+  document.querySelectorAll('input[name=strength], input[name=sub_strength]').forEach((r) => r.addEventListener('change', schedule));
+  $('layered').addEventListener('change', schedule);
   // the soil strength known: the subsoil stress limit's field, typed here
   $('strength_given').addEventListener('input', () => {
     $('max_sigma').value = $('strength_given').value;

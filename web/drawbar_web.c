@@ -9,8 +9,10 @@
  * option's fuel per hectare (drawbar_field_best_fuel, with the engine and
  * gearbox of a tractor preset as drawbar_engine_load gives them), and the
  * compaction risk per depth below the wheels of the current and the
- * advised tractors (drawbar_axle_compaction_profile), against the soil's
- * strength given or estimated from the soil (drawbar_precompression_stress).
+ * advised tractors (drawbar_axle_compaction_profile), each depth against
+ * its horizon's strength (drawbar_compaction_risk): one soil, or a topsoil
+ * and the subsoil below it (drawbar_soil_strength), each strength given or
+ * estimated from the soil (drawbar_soil_strength_add_estimate).
  *
  * A front end keeps state of its own: the one output buffer below and the
  * last wheels' compaction profiles (the page is single-threaded; the
@@ -193,63 +195,147 @@ typedef struct {
     drawbar_field_spec fspec;
     int have_engine, fuel_on;
     drawbar_error no_engine;
-    /* the soil's strength from the soil (read_strength): estimated when
-     * asked for, est_rc its status (est_err: why it failed), cls the
-     * texture class, rho_d kg/m^3, w kg/kg, sigma_pc Pa */
-    int estimated, est_rc, cls;
-    double rho_d, w, sigma_pc;
+    /* the soil's strength per horizon (read_strength): ss (n 0: not
+     * known), the topsoil's estimated when asked for, layered: a topsoil
+     * and a subsoil; est_rc the status (est_err: why it failed,
+     * est_horizon: in which horizon, 0 topsoil, 1 subsoil) */
+    drawbar_soil_strength ss;
+    int estimated, layered, est_rc, est_horizon;
     drawbar_error est_err;
 } inputs;
 
-/* The soil's strength S from the soil, as `drawbar ballast --texture-eu
- * CLASS --bulk-density D --water-content W` takes it: texture "" = not
- * estimated (S is the ballast section's max_subsoil_stress, given by the
- * user); else the class's name, the dry bulk density ("1.4 g/cm3") and the
- * gravimetric water content ("18 %") give drawbar_precompression_stress
- * (Saffih-Hdadi et al. 2009), which becomes the stress limit of the advice
- * and the strength of the compaction risk (over the section's value).  A
- * bad value leaves the section's limit and fills in->est_err (its key). */
-static void read_strength(const char *texture, const char *rho, const char *w,
-                          inputs *in)
+/* The form's soil strength, as text: the topsoil's (or the one soil's)
+ * texture ("" = given), dry bulk density and water content; layered: a
+ * topsoil down to top_depth ("0.3 m") of strength top_given ("40 kPa"; or
+ * estimated) on a subsoil estimated from sub_texture ("" = given),
+ * sub_rho and sub_w, or of strength sub_given. */
+typedef struct {
+    const char *texture, *rho, *w;
+    int layered;
+    const char *top_depth, *top_given, *sub_texture, *sub_rho, *sub_w, *sub_given;
+} strength_text;
+
+/* A quantity of the soil's strength into *v: the library's reader, the
+ * error keyed by the horizon's field. */
+static int strength_quantity(const char *text, const char *dimension, const char *key,
+                             double *v, drawbar_error *e)
 {
-    in->estimated = texture && *texture;
-    in->est_rc = DRAWBAR_OK;
-    in->est_err = (drawbar_error)DRAWBAR_ERROR_INIT;
-    if (!in->estimated)
-        return;
+    if (drawbar_quantity_parse(text ? text : "", dimension, v, e) == DRAWBAR_OK)
+        return 0;
+    snprintf(e->key, sizeof e->key, "%s", key);
+    return 1;
+}
+
+/* One horizon down to bottom (m; 0: to any depth) appended to in->ss:
+ * estimated from texture (a class name; "" = given), rho and w
+ * (drawbar_soil_strength_add_estimate), or of the strength given (its
+ * text; NULL: the ballast section's max_subsoil_stress, where 0 = not
+ * known adds none).  0, else 1 with e filled. */
+static int add_horizon(inputs *in, double bottom, const char *texture, const char *rho,
+                       const char *w, const char *given, drawbar_error *e)
+{
+    if (texture && *texture) {
+        double r, x;
+        if (strength_quantity(rho, "density", "bulk_density", &r, e)
+            || strength_quantity(w, "ratio", "water_content", &x, e))
+            return 1;
+        return drawbar_soil_strength_add_estimate(&in->ss, bottom,
+                                                  drawbar_texture_eu_index(texture), r, x, e)
+               != DRAWBAR_OK;
+    }
+    double S = in->bo.stress.sigma_max;
+    if (given) {
+        if (strength_quantity(given, "pressure", "sigma_pc", &S, e))
+            return 1;
+    } else if (!(S > 0.0)) {
+        return 0;
+    }
+    return drawbar_soil_strength_add(&in->ss, bottom, S, e) != DRAWBAR_OK;
+}
+
+/* The soil's strength per horizon, as `drawbar ballast --soil-strength`
+ * takes it: one soil (given: the ballast section's max_subsoil_stress;
+ * or estimated, --texture-eu) or a topsoil on a subsoil, each horizon
+ * added and checked by the library; its strength at the limit's depth
+ * (drawbar_stress_limit_from_strength) becomes the stress limit of the
+ * advice.  A bad value leaves no strength and the section's limit, and
+ * fills in->est_err (its key) and in->est_horizon. */
+static void read_strength(const strength_text *st, inputs *in)
+{
     drawbar_error *e = &in->est_err;
-    in->cls = drawbar_texture_eu_index(texture);
-    int rc = drawbar_quantity_parse(rho, "density", &in->rho_d, e);
-    if (rc)
-        snprintf(e->key, sizeof e->key, "bulk_density");
-    if (!rc && (rc = drawbar_quantity_parse(w, "ratio", &in->w, e)) != 0)
-        snprintf(e->key, sizeof e->key, "water_content");
-    if (!rc)
-        rc = drawbar_precompression_stress(in->cls, in->rho_d, in->w, &in->sigma_pc, e);
-    in->est_rc = rc;
-    if (!rc)
-        in->bo.stress.sigma_max = in->po.stress.sigma_max = in->sigma_pc;
+    *e = (drawbar_error)DRAWBAR_ERROR_INIT;
+    in->estimated = st->texture && *st->texture;
+    in->layered = st->layered;
+    in->est_rc = DRAWBAR_OK;
+    in->est_horizon = 0;
+    drawbar_soil_strength_init(&in->ss);
+    double bottom = 0.0;
+    int bad = in->layered && strength_quantity(st->top_depth, "length", "bottom", &bottom, e);
+    bad = bad || add_horizon(in, bottom, st->texture, st->rho, st->w,
+                             in->layered ? st->top_given : NULL, e);
+    if (!bad && in->layered) {
+        in->est_horizon = 1;
+        bad = add_horizon(in, 0.0, st->sub_texture, st->sub_rho, st->sub_w,
+                          st->sub_texture && *st->sub_texture ? NULL : st->sub_given, e);
+    }
+    if (!bad && in->ss.n > 0) {
+        drawbar_stress_limit lim = in->bo.stress;
+        bad = drawbar_stress_limit_from_strength(&lim, &in->ss, e) != DRAWBAR_OK;
+        if (!bad)
+            in->bo.stress.sigma_max = in->po.stress.sigma_max = lim.sigma_max;
+    }
+    if (bad) {
+        in->est_rc = e->status ? e->status : DRAWBAR_EINVAL;
+        drawbar_soil_strength_init(&in->ss);
+    }
+}
+
+/* "horizons":[{"bottom" (m, null: to any depth), "sigma_pc" Pa, "texture"
+ * ("" = given), "bulk_density" kg/m^3, "water_content" kg/kg}] of in->ss. */
+static void put_horizons(const inputs *in)
+{
+    put("\"horizons\":[");
+    for (int i = 0; i < in->ss.n; i++) {
+        const drawbar_horizon *h = &in->ss.h[i];
+        put("%s{", i ? "," : "");
+        put_num("bottom", h->bottom > 0.0 ? h->bottom : NAN);
+        put_num("sigma_pc", h->sigma_pc);
+        put("\"texture\":");
+        put_str(h->texture > 0 ? drawbar_texture_eu_name(h->texture) : "");
+        put(",");
+        put_num("bulk_density", h->texture > 0 ? h->rho_d : NAN);
+        put_num("water_content", h->texture > 0 ? h->w : NAN);
+        used--;
+        put("}");
+    }
+    put("],");
 }
 
 /* "strength": where S comes from ("given": the ballast section's limit;
- * "estimate": its class, bulk density, water content and sigma_pc), or
- * "strength_error" (the library's key and message). */
+ * "estimate": the one soil's class, bulk density, water content;
+ * "horizons": a topsoil and a subsoil), the horizons and "sigma_pc" the
+ * advice's limit (the strength at its depth); or "strength_error" (the
+ * library's key and message) and "strength_horizon" (0 topsoil, 1
+ * subsoil). */
 static void put_strength(const inputs *in)
 {
-    if (in->estimated && in->est_rc) {
+    if (in->est_rc) {
         put_error_as("strength_error", "strength", &in->est_err);
+        put("\"strength_horizon\":%d,", in->est_horizon);
         return;
     }
     put("\"strength\":{\"source\":");
-    put_str(in->estimated ? "estimate" : "given");
-    put(",");
-    if (in->estimated) {
+    put_str(in->layered ? "horizons" : in->estimated ? "estimate" : "given");
+    put(",\"layered\":%d,", in->layered);
+    if (in->estimated && !in->layered && in->ss.n == 1) {
+        const drawbar_horizon *h = &in->ss.h[0];
         put("\"texture\":");
-        put_str(drawbar_texture_eu_name(in->cls));
+        put_str(drawbar_texture_eu_name(h->texture));
         put(",");
-        put_num("bulk_density", in->rho_d);
-        put_num("water_content", in->w);
+        put_num("bulk_density", h->rho_d);
+        put_num("water_content", h->w);
     }
+    put_horizons(in);
     put_num("sigma_pc", in->bo.stress.sigma_max);
     used--;
     put("},");
@@ -509,7 +595,7 @@ static int pressure_advice(drawbar_solver *ws, inputs *in,
 /* One wheel's profile, as drawbar_axle_compaction_profile returns it. */
 typedef struct {
     drawbar_contact_input in; /* the contact it is of (the cache's key)  */
-    double v, sigma_pc;       /* with the key                           */
+    double v;                 /* with the key                           */
     int status;
     drawbar_error e;
     double sigma[DRAWBAR_COMPACTION_DEPTHS], ratio[DRAWBAR_COMPACTION_DEPTHS];
@@ -524,19 +610,20 @@ static int profile_cached, profile_next;
 
 /* The profile below one wheel of axle k of t (ref as
  * drawbar_axle_compaction_profile's) at the default depths z[0..nz-1]:
- * from the cache when its contact, v and sigma_pc are the same. */
+ * from the cache when its contact and v are the same; its stresses only
+ * (the ratio against the strength: put_profile). */
 static const wheel_profile *wheel_profile_get(const inputs *in,
                                               const drawbar_tractor *t,
                                               const drawbar_tractor *ref, int k,
                                               const double *z, int nz)
 {
     const drawbar_tyre_load_table *tb = &in->bo.tyre_table[k];
-    double v = in->bo.stress.v, pc = in->bo.stress.sigma_max;
+    double v = in->bo.stress.v;
     drawbar_contact_input ci = {NAN, NAN, NAN, NAN, NAN};
     if (drawbar_axle_contact_input(t, ref, k, tb, 0.0, &ci, NULL) != DRAWBAR_EINVAL)
         for (int i = 0; i < profile_cached; i++) {
             const wheel_profile *w = &profile_cache[i];
-            if (memcmp(&w->in, &ci, sizeof ci) == 0 && w->v == v && w->sigma_pc == pc)
+            if (memcmp(&w->in, &ci, sizeof ci) == 0 && w->v == v)
                 return w;
         }
     wheel_profile *w = &profile_cache[profile_next];
@@ -548,8 +635,7 @@ static const wheel_profile *wheel_profile_get(const inputs *in,
     w->e = (drawbar_error)DRAWBAR_ERROR_INIT;
     w->in = (drawbar_contact_input){NAN, NAN, NAN, NAN, NAN};
     w->v = v;
-    w->sigma_pc = pc;
-    w->status = drawbar_axle_compaction_profile(t, ref, k, tb, 0.0, v, pc, z, nz,
+    w->status = drawbar_axle_compaction_profile(t, ref, k, tb, 0.0, v, 0.0, z, nz,
                                                 w->sigma, w->ratio, &w->in, &w->e);
     return w;
 }
@@ -577,7 +663,12 @@ static void put_profile(const char *name, double mass, const inputs *in,
         put_num("b", w->in.b);
         put_num("d", w->in.d);
         put_array("sigma", w->sigma, nz);
-        put_array("ratio", w->ratio, nz);
+        /* each depth against its horizon's strength (S.9); NAN: not known */
+        double ratio[DRAWBAR_COMPACTION_DEPTHS];
+        if (drawbar_compaction_risk(&in->ss, z, w->sigma, nz, ratio, NULL) != DRAWBAR_OK)
+            for (int i = 0; i < nz; i++)
+                ratio[i] = NAN;
+        put_array("ratio", ratio, nz);
         used--;
         put("}");
     }
@@ -587,7 +678,8 @@ static void put_profile(const char *name, double mass, const inputs *in,
 /* "compaction": the profiles per depth of the current tractor, the advised
  * tyre pressures (pr->best_tractor; pr NULL: no pressure advice) and each
  * useful ballast move of r, at the library's default depths ("z", m),
- * with the limit as the soil's strength ("sigma_pc", Pa; 0: none). */
+ * with the soil's strength at each depth ("strength", Pa; null: not
+ * known), its horizons and the advice's limit ("sigma_pc", Pa; 0: none). */
 static void compaction(const inputs *in, const drawbar_ballast_result *r,
                        const drawbar_tyre_pressure_result *pr)
 {
@@ -595,6 +687,12 @@ static void compaction(const inputs *in, const drawbar_ballast_result *r,
     int nz = drawbar_compaction_depths_default(z, DRAWBAR_COMPACTION_DEPTHS);
     put("\"compaction\":{");
     put_array("z", z, nz);
+    double S[DRAWBAR_COMPACTION_DEPTHS];
+    for (int i = 0; i < nz; i++)
+        if (drawbar_soil_strength_at(&in->ss, z[i], &S[i], NULL) != DRAWBAR_OK)
+            S[i] = NAN;
+    put_array("strength", S, nz);
+    put_horizons(in);
     put_num("sigma_pc", in->bo.stress.sigma_max);
     put_num("concentration", in->bo.stress.v);
     put("\"options\":[");
@@ -680,12 +778,12 @@ static void curve(drawbar_solver *ws, inputs *in, int npoints)
 }
 
 /* The form's tractor, soil and job into *in (the job: the pull and the
- * ballast section's options, the soil's strength estimated from texture,
- * rho and w: read_strength); NULL, or where the error is (e filled). */
+ * ballast section's options, the soil's strength per horizon:
+ * read_strength); NULL, or where the error is (e filled). */
 static const char *read_inputs(const char *tractor, const char *soil, const char *ci,
                                const char *pull, const char *implement,
-                               const char *speed, const char *texture, const char *rho,
-                               const char *w, inputs *in, drawbar_error *e)
+                               const char *speed, const strength_text *st, inputs *in,
+                               drawbar_error *e)
 {
     drawbar_tractor_file_init(&in->tf);
     if (drawbar_tractor_file_read_buffer(tractor, strlen(tractor), "tractor", &in->tf, e))
@@ -702,7 +800,7 @@ static const char *read_inputs(const char *tractor, const char *soil, const char
     }
     drawbar_ballast_file_options(in->tf.has_ballast ? &in->tf.ballast : NULL, &in->bo,
                                  &in->po);
-    read_strength(texture, rho, w, in);
+    read_strength(st, in);
     return NULL;
 }
 
@@ -731,7 +829,10 @@ static const char *out_of_memory(void)
  * travel speed of the fuel ("" = full throttle); texture, bulk_density,
  * water_content: the soil the soil's strength (the stress limit and the
  * compaction risk's strength) is estimated from (texture "" = the ballast
- * section's max_subsoil_stress, read_strength).  The JSON holds an
+ * section's max_subsoil_stress); layered 1: that is the topsoil's, down to
+ * top_depth, of strength top_given when not estimated, on a subsoil
+ * estimated from sub_texture, sub_bulk_density, sub_water_content
+ * (sub_texture "" = of strength sub_given): read_strength.  The JSON holds an
  * "error" (where: tractor, soil, pull, ...; line, key, message) or the
  * curve, its sweet spot and limit, the working point, the ballast and the
  * tyre-pressure advice and each option's fuel ("fuel"; a bad width or
@@ -743,13 +844,20 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
                                             int npoints, const char *engine,
                                             const char *width, const char *fuel_speed,
                                             const char *texture, const char *bulk_density,
-                                            const char *water_content)
+                                            const char *water_content, int layered,
+                                            const char *top_depth, const char *top_given,
+                                            const char *sub_texture,
+                                            const char *sub_bulk_density,
+                                            const char *sub_water_content,
+                                            const char *sub_given)
 {
     static inputs in;
     drawbar_error e = DRAWBAR_ERROR_INIT;
     begin(&npoints, 51);
-    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, texture,
-                                    bulk_density, water_content, &in, &e);
+    const strength_text st = {texture, bulk_density, water_content, layered, top_depth,
+                              top_given, sub_texture, sub_bulk_density, sub_water_content,
+                              sub_given};
+    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, &st, &in, &e);
     if (where && strcmp(where, "pull") != 0) {
         put_error(where, &e);
         return finish();
@@ -785,8 +893,8 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_update(const char *tractor, const char *soi
  * The traction / compaction trade-off of `drawbar ballast --plot`: the
  * inputs as dbw_update's, the options as its ballast and tyre-pressure
  * advice (the ballast section: stress depth, concentration, limit, tyre
- * tables; the soil's strength given or estimated as dbw_update's: texture,
- * bulk_density, water_content); n (2..201) options of each kind by
+ * tables; the soil's strength per horizon as dbw_update's: texture ..
+ * sub_given); n (2..201) options of each kind by
  * drawbar_ballast_tradeoff.
  * The JSON: "status" and "points" (kind 0 front ballast, 1 rear ballast,
  * 2 both tyre pressures; mass kg, p Pa, status, eta_T, sigma Pa), or an
@@ -797,14 +905,21 @@ EMSCRIPTEN_KEEPALIVE const char *dbw_tradeoff(const char *tractor, const char *s
                                               const char *implement, const char *speed,
                                               int n, const char *texture,
                                               const char *bulk_density,
-                                              const char *water_content)
+                                              const char *water_content, int layered,
+                                              const char *top_depth, const char *top_given,
+                                              const char *sub_texture,
+                                              const char *sub_bulk_density,
+                                              const char *sub_water_content,
+                                              const char *sub_given)
 {
     static inputs in;
     static drawbar_tradeoff_point pts[3 * CURVE_MAX];
     drawbar_error e = DRAWBAR_ERROR_INIT;
     begin(&n, 11);
-    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, texture,
-                                    bulk_density, water_content, &in, &e);
+    const strength_text st = {texture, bulk_density, water_content, layered, top_depth,
+                              top_given, sub_texture, sub_bulk_density, sub_water_content,
+                              sub_given};
+    const char *where = read_inputs(tractor, soil, ci, pull, implement, speed, &st, &in, &e);
     if (where) {
         put_error(where, &e);
         return finish();

@@ -241,6 +241,118 @@ async function checkEstimate() {
   await setField('strength_given', '');
 }
 
+/* A topsoil and a subsoil of their own strength (#17, drawbar_soil_strength):
+ * each depth's risk its stress over its horizon's strength, as `drawbar
+ * compaction --soil-strength` and `drawbar ballast --soil-strength
+ * --profile` give it; the advice's limit the strength at 0.5 m; a bad
+ * horizon named beside its field with the library's message. */
+async function checkHorizons() {
+  const base = ['--tractor', 'standard', '--soil', 'lete-sand'];
+  await updated(() => page.check('#layered'));
+  ok(!(await page.$eval('#subsoil-box', (e) => e.hidden)) && await page.inputValue('#top_depth') === '0.3' && await text('#top_depth-unit') === 'm',
+    `the subsoil differs: the topsoil's depth (default ${await page.inputValue('#top_depth')} ${await text('#top_depth-unit')}) and the subsoil's strength shown`);
+  await setField('strength_given', '40');
+  await setField('sub_given', '90');
+  const strengthCells = () => page.$$eval('#cp-table td[id^="cp-strength-"]', (tds) => tds.map((td) => Number(td.dataset.v)));
+  const cmp = async (label, spec) => {
+    // the current tractor's risk per depth against drawbar compaction's CSV (6 digits)
+    const rows = csv(cli('compaction', ...base, '--soil-strength', spec, '--format', 'csv'));
+    const cells = await profileCells(), z = await profileDepths(), Sz = await strengthCells();
+    const c = (a, i) => cells['cp-current-' + a + '-' + i];
+    ok(rows.length === z.length && z.every((_, i) => ['front', 'rear'].every((a) => rel(c(a, i).q, rows[i]['risk_' + a]) < 1e-5 && rel(c(a, i).v / 1e3, rows[i]['sigma_' + a + '_kPa']) < 1e-5)),
+      `${label}: risk per depth = drawbar compaction --soil-strength ${spec} --format csv (rear ${z.map((_, i) => c('rear', i).q.toFixed(3)).join(' ')})`);
+    // every option's cell and '*' against drawbar ballast --soil-strength --profile
+    const prof = cli('ballast', ...base, '--pull', '27.5kN', '--soil-strength', spec, '--profile');
+    const ptxt = prof.slice(prof.indexOf('Compaction risk per depth'));
+    const pOpts = [...new Set(Object.keys(cells).map((k) => k.split('-')[1]))];
+    const agree = z.every((d, i) => {
+      const m = ptxt.match(new RegExp('^ +' + d.toFixed(3).replace('.', '\\.') + ' m(.*)$', 'm'));
+      const toks = m ? m[1].trim().split(/\s+/) : [];
+      const nums = toks.flatMap((t, j) => t === '*' ? [] : [{ v: t, star: toks[j + 1] === '*' }]);
+      const own = nums.length - 2 * pOpts.length; // a strength column of the CLI's, if any, first
+      return own >= 0 && ['front', 'rear'].every((a, k) => pOpts.every((o, j) => {
+        const cell = cells['cp-' + o + '-' + a + '-' + i], t = nums[own + k * pOpts.length + j];
+        return cell && t && (cell.v / 1e3).toFixed(1) === t.v && cell.risk === t.star;
+      }));
+    });
+    ok(agree, `${label}: the profile of ${pOpts.join(', ')}, each depth's stress and '*' = drawbar ballast --soil-strength ${spec} --profile`);
+    // every depth: risk = stress / that depth's strength (the table's column)
+    const all = Object.entries(cells).map(([k, x]) => [Number(k.split('-').pop()), x]);
+    ok(all.every(([i, x]) => rel(x.q, x.v / Sz[i]) < 1e-12 && x.risk === (x.q > 1)), `${label}: every cell's risk = stress / the strength of its depth's layer (${Sz.map((v) => v / 1e3).join(', ')} kPa)`);
+    // the advice's limit: the strength at 0.5 m, as drawbar ballast --soil-strength takes it
+    const lim = await dv('#strength-limit'), i5 = z.findIndex((d) => Math.abs(d - 0.5) < 1e-12);
+    const line = await page.$('#tradeoff line.limit');
+    const bout = cli('ballast', ...base, '--pull', '27.5kN', '--soil-strength', spec);
+    ok(lim === Sz[i5] && line && Number(await line.getAttribute('data-v')) === lim && bout.includes((lim / 1e3).toFixed(1) + ' kPa'),
+      `${label}: the advice's subsoil stress limit = the strength at 0.5 m, ${lim / 1e3} kPa (the trade-off's limit line; drawbar ballast --soil-strength says ${(lim / 1e3).toFixed(1)} kPa)`);
+    return { z, Sz, cells };
+  };
+  {
+    const { Sz } = await cmp('topsoil 40 kPa to 0.3 m, subsoil 90 kPa', '0.3m:40kPa,90kPa');
+    const steps = await page.$('#profile polyline.strength-steps');
+    ok(steps && await steps.getAttribute('data-v') === '40000 90000' && Sz[0] === 40e3 && Sz[Sz.length - 1] === 90e3,
+      `the figure draws the strength as a step line over depth (${steps && await steps.getAttribute('data-v')} Pa)`);
+    ok((await text('#cp-risk')).includes('topsoil 40.0 kPa down to 0.3 m, subsoil 90.0 kPa below') && (await text('#strength-note')).includes('90.0 kPa, is the subsoil stress limit'),
+      `the notes name the layers: "${(await text('#cp-risk')).slice(0, 140)}..."`);
+    ok(await page.$eval('#max_sigma', (e) => e.disabled) && (await text('#max_sigma-help')).includes('strength at 0.5 m'), 'two layers: the ballast options\' limit field is the strength at 0.5 m (disabled, says so)');
+    await page.locator('#strength-box').screenshot({ path: path.join(art, 'horizons-box-1280.png') });
+    await page.locator('#compaction').screenshot({ path: path.join(art, 'horizons-table-1280.png') });
+    await page.locator('.profile-wrap').screenshot({ path: path.join(art, 'horizons-1280.png') });
+  }
+  // the boundary by hand: a topsoil to 0.4 m (0.2 + 0.1 * 2 = 0.4 exactly):
+  // 0.2, 0.3, 0.4 m are the topsoil's (a depth on the boundary belongs to the layer above)
+  await setField('top_depth', '0,4'); // a decimal comma
+  {
+    const Sz = await strengthCells();
+    ok(Sz.join() === [40e3, 40e3, 40e3, 90e3, 90e3, 90e3, 90e3].join(), `topsoil to 0,4 m: strengths ${Sz.map((v) => v / 1e3).join(', ')} kPa (0.4 m on the boundary: the topsoil's)`);
+  }
+  // the subsoil estimated: medium, 1.5 g/cm3: -136 + 155 * 1.5 = 96.5 kPa (no water term)
+  await updated(() => page.check('input[name=sub_strength][value=estimate]'));
+  await updated(() => page.selectOption('#sub_texture', 'medium'));
+  await setField('sub_bulk_density', '1.5');
+  await setField('sub_water_content', '20');
+  {
+    const { Sz } = await cmp('topsoil 40 kPa to 0.4 m, subsoil estimated (medium, 1.5 g/cm3, 20 %)', '0.4m:40kPa,medium:1.5g/cm3:20%');
+    ok(Sz.slice(3).every((v) => rel(v, 96.5e3) < 1e-12) && (await text('#strength-note')).includes('estimated for a medium soil of 1.5 g/cm3 at 20 % water'),
+      `subsoil estimated: ${Sz[3]} Pa = -136 + 155 * 1.5 = 96.5 kPa by hand, its soil named`);
+  }
+  // a bad horizon: the library's message beside its field, in the field's unit
+  for (const [bad, want] of [['0', 'which has no bottom'], ['12', 'allowed: above 0 m and up to 10 m']]) {
+    await setField('top_depth', bad);
+    const msg = await text('#top_depth-msg');
+    ok(msg.includes(want) && await page.$('#profile polyline.strength-steps') === null && (await text('#cp-risk')).includes('No risk shown') && await page.$('#tradeoff line.limit') === null,
+      `topsoil depth ${bad} m: "${msg}" beside it; no strength, no risk, no limit`);
+  }
+  await setField('top_depth', '0.3');
+  await setField('sub_bulk_density', '1.9');
+  {
+    const msg = await text('#sub_bulk_density-msg');
+    ok(msg.startsWith('1.9 g/cm3 is out of range') && msg.includes('allowed: from 1.1 g/cm3 and up to 1.7 g/cm3') && (await text('#bulk_density-msg')) === '',
+      `subsoil 1.9 g/cm3: "${msg}" beside the subsoil's field, not the topsoil's`);
+  }
+  await setField('sub_bulk_density', '1.5');
+  await setField('strength_given', '');
+  {
+    const msg = await text('#strength_given-msg');
+    ok(msg.includes('a value is needed'), `two layers, the topsoil's strength blank: "${msg}"`);
+  }
+  await setField('strength_given', '40');
+  // 360 px: the box and the figure fit
+  await page.setViewportSize({ width: 360, height: 740 });
+  await page.waitForTimeout(100);
+  {
+    const over = await page.evaluate(() => document.documentElement.scrollWidth);
+    ok(over <= 360, `360 px with two layers: no horizontal page scrolling (scrollWidth ${over})`);
+    await page.locator('#strength-box').screenshot({ path: path.join(art, 'horizons-box-360.png') });
+    await page.locator('.profile-wrap').screenshot({ path: path.join(art, 'horizons-360.png') });
+    await page.locator('#compaction').screenshot({ path: path.join(art, 'horizons-table-360.png') });
+  }
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await updated(() => page.check('input[name=sub_strength][value=given]'));
+  await updated(() => page.uncheck('#layered'));
+  await setField('strength_given', '');
+}
+
 try {
   await page.goto(page_url);
   await page.waitForFunction(() => window.drawbarReady === true);
@@ -401,6 +513,7 @@ try {
   await page.locator('.profile-wrap').screenshot({ path: path.join(art, 'compaction-1280.png') });
   await setField('max_sigma', '');
   await checkEstimate();
+  await checkHorizons();
   await setField('front_share', '55');
   await setField('p_r', '1.2');
   await setField('table_f', '0.8bar:2000kg, 1.6bar:3500kg');
@@ -669,6 +782,6 @@ try {
   await ctx.close();
   fs.rmSync(userDir, { recursive: true, force: true });
 }
-console.log(`screenshots: ${art}/page-1280.png, page-360.png, strength-1280.png, tradeoff-1280.png, tradeoff-360.png, fuel-1280.png, fuel-360.png, compaction-1280.png, compaction-360.png, compaction-table-1280.png, compaction-table-360.png`);
+console.log(`screenshots: ${art}/page-1280.png, page-360.png, strength-1280.png, tradeoff-1280.png, tradeoff-360.png, fuel-1280.png, fuel-360.png, compaction-1280.png, compaction-360.png, compaction-table-1280.png, compaction-table-360.png, horizons-*.png`);
 if (failures) { console.log(`${failures} check(s) failed`); process.exit(1); }
 console.log('all browser checks passed');

@@ -21,8 +21,9 @@ from .more import Ballast, BallastMove, Field, ballast, compare, field, wheel
 from .fuel import Fuel
 from .tradeoff import Tradeoff, ballast_tradeoff
 from .pressure import TyrePressure, TyrePressureAxle, tyre_pressure
-from .compaction import (TEXTURES_EU, CompactionAxle, CompactionProfile, compaction_profile,
-                         precompression_stress, texture_eu_class)
+from .compaction import (TEXTURES_EU, CompactionAxle, CompactionProfile, Horizon, SoilHorizons,
+                         compaction_profile, precompression_stress, soil_horizons,
+                         texture_eu_class)
 from .sobol import SobolStudy, sobol, sobol_design, sobol_indices, study_sobol
 from .uncertainty import Uncertainty, uncertainty
 
@@ -34,6 +35,7 @@ __all__ = ["Tractor", "Soil", "Point", "Param", "Options", "Curve",
            "ballast_tradeoff", "Tradeoff", "tyre_pressure", "TyrePressure", "TyrePressureAxle",
            "compaction_profile", "CompactionProfile", "CompactionAxle",
            "precompression_stress", "texture_eu_class", "TEXTURES_EU",
+           "soil_horizons", "SoilHorizons", "Horizon",
            "sobol", "sobol_design", "sobol_indices", "study_sobol", "SobolStudy",
            "uncertainty", "Uncertainty",
            "Error", "InputError", "NoEquilibriumError", "NoConvergenceError",

@@ -5,7 +5,7 @@ bulk density and water content (Saffih-Hdadi et al. 2009, (S.10)-(S.15))."""
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, NamedTuple, Optional, Sequence, Union
 
 import numpy as np
 
@@ -16,7 +16,8 @@ from .model import Tractor, tractor_arg
 from .more import _advice_options, _einval
 
 __all__ = ["compaction_profile", "CompactionProfile", "CompactionAxle",
-           "precompression_stress", "texture_eu_class", "TEXTURES_EU"]
+           "precompression_stress", "texture_eu_class", "TEXTURES_EU",
+           "soil_horizons", "SoilHorizons", "Horizon"]
 
 # the library's texture classes (enum drawbar_texture_eu, 1 .. DRAWBAR_TEXTURES_EU)
 TEXTURES_EU = tuple(ffi.string(lib.drawbar_texture_eu_name(k)).decode()
@@ -189,6 +190,223 @@ def precompression_stress(texture: Union[None, str, int] = None,
     return out[0]
 
 
+class Horizon(NamedTuple):
+    """One horizon (layer) of the soil's strength (``drawbar_horizon``): it
+    holds the depths ``top < z <= bottom`` (a depth on a boundary belongs
+    to the horizon above).  SI.
+
+    Attributes
+    ----------
+    top, bottom : float
+        Its upper and lower boundary, m below the surface (``bottom`` inf:
+        it reaches down to any depth).
+    strength : float
+        Its precompression stress, Pa.
+    source : str
+        ``"given"``, or the estimate's source (Saffih-Hdadi et al. 2009).
+    texture : str or None
+        The estimate's texture class (None: given).
+    bulk_density, water_content : float
+        The estimate's dry bulk density (kg/m^3) and gravimetric water
+        content (kg/kg); NaN when given.
+    """
+    top: float
+    bottom: float
+    strength: float
+    source: str
+    texture: Optional[str]
+    bulk_density: float
+    water_content: float
+
+
+class SoilHorizons(tuple):
+    """The soil's strength per horizon, a tuple of :class:`Horizon` from the
+    surface down (:func:`soil_horizons`); ``text`` is the library's text
+    form of it (``drawbar_soil_strength_format``), which
+    ``drawbar compaction --soil-strength`` and the tractor file's
+    ``[ballast] soil_strength`` read."""
+
+    text: str
+    cdata: Any
+
+    def strength_at(self, depths) -> np.ndarray:
+        """The strength at each depth (m, > 0), Pa
+        (``drawbar_soil_strength_at``: a depth on a boundary belongs to the
+        horizon above); InputError (key "z") below the last horizon."""
+        z = np.atleast_1d(np.asarray(depths, dtype="f8"))
+        out = np.empty(len(z))
+        v = ffi.new("double *")
+        for i, d in enumerate(z):
+            err = new_error()
+            rc = lib.drawbar_soil_strength_at(self.cdata, float(d), v, err)
+            if rc != lib.DRAWBAR_OK:
+                raise error_from(rc, err)
+            out[i] = v[0]
+        return out
+
+    def __repr__(self) -> str:
+        return f"SoilHorizons({self.text!r})"
+
+
+def _bottom(v) -> float:
+    """A horizon's bottom in m for drawbar_soil_strength_add (None: 0, the
+    library's "without end"); an explicit depth must be > 0."""
+    if v is None:
+        return 0.0
+    key = "bottom"
+    try:
+        b = parse_quantity(v, "length")
+    except InputError as e:
+        raise e._with(f"{key}: {e.message}", key, str(v)) from None
+    except (TypeError, ValueError):
+        raise _einval(f"{key}: {v!r} is not a depth (m, or '30cm'; None: to any depth)",
+                      key, str(v)) from None
+    if not b > 0.0:  # 0 would be the library's "without end": say so, not silently
+        raise _einval(f"{key}: {v!r} is not a depth below the surface (> 0 m; None: to "
+                      "any depth)", key, str(v))
+    return b
+
+
+def _estimate_args(d: Mapping[str, Any]):
+    """(class, rho_d kg/m^3, w kg/kg) of precompression_stress's arguments."""
+    known = {"texture", "bulk_density", "water_content", "clay", "sand"}
+    extra = sorted(set(d) - known)
+    if extra:
+        raise _einval(f"soil_strength: unknown argument '{extra[0]}' (allowed: "
+                      f"{', '.join(sorted(known))})", "soil_strength", str(extra[0]))
+    precompression_stress(**d)  # its checks and messages, named arguments
+    tex = d.get("texture")
+    cls = _texture_class(tex) if tex is not None else \
+        lib.drawbar_texture_eu_index(texture_eu_class(d["clay"], d["sand"]).encode())
+    return cls, parse_quantity(d["bulk_density"], "density"), \
+        parse_quantity(d["water_content"], "ratio")
+
+
+def _strength_struct(spec) -> Any:
+    """A ``drawbar_soil_strength *`` of a horizon list: the library's text
+    form, a pressure / dict (one horizon to any depth) or (bottom, strength)
+    pairs, each horizon added and checked by the library."""
+    s = ffi.new("drawbar_soil_strength *")
+    err = new_error()
+    if isinstance(spec, str):
+        rc = lib.drawbar_soil_strength_parse(spec.encode(), s, err)
+        if rc != lib.DRAWBAR_OK:
+            e = error_from(rc, err)
+            if not e.key:  # the parser names the horizon and the bad part, this the argument
+                e.key = "soil_strength"
+            raise e
+        return s
+    if isinstance(spec, Mapping) or np.isscalar(spec):
+        spec = [(None, spec)]
+    try:
+        pairs = [tuple(p) for p in spec]
+    except TypeError:
+        raise _einval(f"soil_strength: {spec!r} is not a horizon list (text, or "
+                      "(bottom, strength) pairs)", "soil_strength", str(spec)) from None
+    if not pairs or any(len(p) != 2 for p in pairs):
+        raise _einval(f"soil_strength: {spec!r}: expected one or more (bottom, strength) "
+                      "pairs", "soil_strength", str(spec))
+    lib.drawbar_soil_strength_init(s)
+    for bottom, strength in pairs:
+        b = _bottom(bottom)
+        err = new_error()
+        if isinstance(strength, Mapping):
+            cls, rho, w = _estimate_args(strength)
+            rc = lib.drawbar_soil_strength_add_estimate(s, b, cls, rho, w, err)
+        else:
+            key = "sigma_pc"
+            try:
+                S = parse_quantity(strength, "pressure")
+            except InputError as e:
+                raise e._with(f"{key}: {e.message}", key, str(strength)) from None
+            except (TypeError, ValueError):
+                raise _einval(f"{key}: {strength!r} is not a strength (Pa, '80kPa', or a "
+                              "dict of texture, bulk_density, water_content)", key,
+                              str(strength)) from None
+            rc = lib.drawbar_soil_strength_add(s, b, S, err)
+        if rc != lib.DRAWBAR_OK:
+            raise error_from(rc, err)
+    err = new_error()
+    rc = lib.drawbar_soil_strength_check(s, err)
+    if rc != lib.DRAWBAR_OK:
+        raise error_from(rc, err)
+    return s
+
+
+def _horizons_of(s) -> SoilHorizons:
+    out, top = [], 0.0
+    for i in range(s.n):
+        h = s.h[i]
+        bottom = h.bottom if h.bottom > 0.0 else math.inf
+        est = h.texture > 0
+        out.append(Horizon(top, bottom, h.sigma_pc, STRENGTH_SOURCE if est else "given",
+                           TEXTURES_EU[h.texture - 1] if est else None,
+                           h.rho_d if est else math.nan, h.w if est else math.nan))
+        top = bottom
+    H = SoilHorizons(out)
+    buf = ffi.new("char[]", lib.DRAWBAR_SOIL_STRENGTH_TEXT_MAX)
+    H.text = ffi.string(buf).decode() \
+        if lib.drawbar_soil_strength_format(s, buf, lib.DRAWBAR_SOIL_STRENGTH_TEXT_MAX) >= 0 \
+        else ""
+    H.cdata = s
+    return H
+
+
+def soil_horizons(spec) -> SoilHorizons:
+    """The soil's strength per horizon (topsoil, subsoil, ...), as the
+    library reads it (``drawbar_soil_strength_parse`` or
+    ``drawbar_soil_strength_add`` / ``_add_estimate``, then
+    ``drawbar_soil_strength_check``; doc/model.md section 16): pass it, or
+    its ``spec``, as ``soil_strength`` of :func:`compaction_profile`.
+
+    Parameters
+    ----------
+    spec : str or sequence of (bottom, strength)
+        The library's text form, horizons from the surface down separated
+        by ',', each ``BOTTOM:STRENGTH`` or ``BOTTOM:CLASS:DENSITY:WATER``
+        (an estimate), the last without ``BOTTOM:`` reaching down to any
+        depth: ``"0.3m:40kPa,90kPa"``, ``"30cm:medium:1.35g/cm3:22%,
+        fine:1.5g/cm3:20%"``.  Or pairs ``(bottom, strength)``: bottom in m
+        (or "30cm"), None for "to any depth" (the last only); strength in
+        Pa (or "40kPa"), or a dict of :func:`precompression_stress`'s
+        arguments (``texture``, ``bulk_density``, ``water_content``, or
+        ``clay`` and ``sand``) to estimate it.  A single pressure or dict:
+        one horizon to any depth.
+
+    Returns
+    -------
+    SoilHorizons
+        A tuple of :class:`Horizon` (top, bottom m, strength Pa, source,
+        and the estimate's soil), with ``text`` the library's spelling.
+
+    Raises
+    ------
+    InputError
+        A horizon the library refuses, its key and value: "bottom" (not
+        below the one above, deeper than 10 m, or a horizon below one
+        without a bottom), "sigma_pc" (not in (0, 10 MPa]), "texture",
+        "bulk_density", "water_content" (the estimate's), "horizons" (more
+        than 8), "soil_strength" (a text the parser refuses: the message
+        names the horizon and the bad part).
+
+    Examples
+    --------
+    >>> import drawbar
+    >>> H = drawbar.soil_horizons("0.3m:40kPa,90kPa")
+    >>> [(h.bottom, h.strength, h.source) for h in H]
+    [(0.3, 40000.0, 'given'), (inf, 90000.0, 'given')]
+    >>> H.strength_at([0.2, 0.3, 0.4]).tolist()  # 0.3 m: the horizon above
+    [40000.0, 40000.0, 90000.0]
+    >>> S = drawbar.soil_horizons([("30cm", "45kPa"), (None, dict(
+    ...     texture="medium", bulk_density="1.5g/cm3", water_content="20%"))])
+    >>> round(S[1].strength, 6), S[1].texture  # -136 + 155 * 1.5 kPa
+    (96500.0, 'medium')
+    """
+    if isinstance(spec, SoilHorizons):
+        return spec
+    return _horizons_of(_strength_struct(spec))
+
+
 class CompactionAxle:
     """The tyre of one axle as the stress model takes it (Keller's contact
     input, ``drawbar_contact_input``): one wheel at its static load.  SI.
@@ -246,19 +464,27 @@ class CompactionProfile:
         Vertical stress at ``z`` below one front / rear wheel at its static
         load, Pa ((S.1)-(S.8) of doc/model.md section 16).
     risk_front, risk_rear : numpy.ndarray
-        ``sigma / precompression_stress`` (S.9): above 1 the stress exceeds
+        ``sigma / strength`` (S.9), each depth against its own horizon's
+        strength (``drawbar_compaction_risk``): above 1 the stress exceeds
         the soil's strength, the depth is at risk of compaction; NaN without
-        a precompression stress.
+        a strength.
+    strength : numpy.ndarray
+        The soil's strength at each depth ``z``, Pa (NaN: not known).
     precompression_stress : float
-        The soil's strength, Pa (NaN: not known).
+        The soil's strength when it is the same at every depth, Pa (NaN:
+        not known, or different per horizon: see ``strength``).
+    horizons : SoilHorizons or None
+        The horizons of the strength (:func:`soil_horizons`, each with its
+        source), None when not known.
     strength_source : str
         Where it comes from: ``"given"`` (``precompression_stress``),
         ``"Saffih-Hdadi et al. (2009), ..."`` (estimated from
-        ``soil_strength``), ``""`` (not known).
+        ``soil_strength``), ``"horizons"`` (two or more), ``""`` (not
+        known).
     soil_strength : dict or None
         The soil the strength is estimated from, in SI: ``texture`` (the
         class name), ``bulk_density`` (kg/m^3), ``water_content`` (kg/kg);
-        None when not estimated.
+        None when not one estimated horizon.
     concentration : float
         Soehne's concentration factor used.
     front, rear : CompactionAxle
@@ -272,7 +498,9 @@ class CompactionProfile:
     sigma_rear: np.ndarray
     risk_front: np.ndarray
     risk_rear: np.ndarray
+    strength: np.ndarray
     precompression_stress: float
+    horizons: Optional[SoilHorizons] = None
     strength_source: str = ""
     soil_strength: Optional[dict] = None
     concentration: float
@@ -295,8 +523,9 @@ class CompactionProfile:
     def __repr__(self) -> str:
         s = self.precompression_stress
         est = " estimated" if self.soil_strength is not None else ""
-        lim = f", S={s * 1e-3:.1f} kPa{est}, at risk {self.at_risk().round(3).tolist()} m" \
-            if not math.isnan(s) else ""
+        at = f", at risk {self.at_risk().round(3).tolist()} m"
+        lim = f", S={s * 1e-3:.1f} kPa{est}{at}" if not math.isnan(s) else \
+            f", S per horizon {self.horizons.text!r}{at}" if self.horizons is not None else ""
         return (f"CompactionProfile({len(self)} depths {self.z[0]:g}..{self.z[-1]:g} m, "
                 f"sigma_front {self.sigma_front[0] * 1e-3:.1f}..{self.sigma_front[-1] * 1e-3:.1f}"
                 f" kPa, sigma_rear {self.sigma_rear[0] * 1e-3:.1f}.."
@@ -350,7 +579,7 @@ def compaction_profile(tractor: TractorLike, depths=None,
                        tyre_table_front: Optional[str] = None,
                        tyre_table_rear: Optional[str] = None, *,
                        reference: TractorLike = None,
-                       soil_strength: Optional[Mapping[str, Any]] = None) -> CompactionProfile:
+                       soil_strength: Any = None) -> CompactionProfile:
     """The stress and the compaction risk per depth below one wheel of each
     axle at its static load (``drawbar_axle_compaction_profile``, doc/model.md
     section 16, (S.9)), with the pressures of the subsoil stress of
@@ -388,6 +617,16 @@ def compaction_profile(tractor: TractorLike, depths=None,
         reference load (``ref`` of ``drawbar_tyre_pressure_range``);
         default the tractor itself.  Pass the unballasted tractor with a
         ballasted one, as :func:`drawbar.ballast` does.
+    soil_strength : dict, str, sequence or SoilHorizons, optional
+        Instead of ``precompression_stress``: a dict of
+        :func:`precompression_stress`'s arguments (the strength estimated
+        from the soil, at every depth), or the strength per horizon
+        (topsoil, subsoil, ...) as :func:`soil_horizons` takes it --
+        ``"0.3m:40kPa,90kPa"``, ``[(0.3, 40e3), (None, dict(texture="fine",
+        bulk_density=1500, water_content=0.2))]``: each depth's risk is its
+        stress over the strength of its horizon (a depth on a boundary
+        belongs to the horizon above); the horizons must reach the deepest
+        depth.
 
     Returns
     -------
@@ -399,6 +638,8 @@ def compaction_profile(tractor: TractorLike, depths=None,
         Bad input: a depth not > 0, a precompression stress not > 0, both
         it and ``soil_strength``, a soil the strength relation refuses (its
         key: "texture", "bulk_density", "water_content", "clay", "sand"), a
+        horizon the library refuses (its key: "bottom", "sigma_pc", ...;
+        "z" when the horizons end above a depth), a
         concentration outside (1, 20], a bad tyre table (the message names
         the argument), a tyre the stress model refuses (the library names
         the contact input, e.g. a section width ``b`` of 1.27 m or more).
@@ -445,6 +686,16 @@ def compaction_profile(tractor: TractorLike, depths=None,
     >>> round(E.precompression_stress * 1e-3, 6), E.strength_source[:26]
     (81.0, 'Saffih-Hdadi et al. (2009)')
 
+    The strength per horizon, a topsoil of 40 kPa down to 0.3 m on a
+    subsoil of 90 kPa (the 0.3 m row is the topsoil's):
+
+    >>> T = drawbar.compaction_profile("maxxum-115", [0.2, 0.3, 0.4],
+    ...                                soil_strength="0.3m:40kPa,90kPa")
+    >>> (T.strength * 1e-3).tolist(), T.strength_source
+    ([40.0, 40.0, 90.0], 'horizons')
+    >>> bool(T.risk_rear[2] == T.sigma_rear[2] / 90e3)
+    True
+
     A ballasted tractor of the ballast advice, with the tractor as given:
 
     >>> B = drawbar.ballast("maxxum-115", "tilled-loam", "0.35W")
@@ -456,29 +707,19 @@ def compaction_profile(tractor: TractorLike, depths=None,
     ref = tr if reference is None else tractor_arg(reference)
     z = _depths(depths)
     S = _strength(precompression_stress)
-    source = "given" if S > 0.0 else ""
-    soil = None
+    horizons = None
     if soil_strength is not None:
         if precompression_stress is not None:
             raise _einval("soil_strength: give the precompression stress or the soil to "
                           "estimate it from, not both", "soil_strength", str(soil_strength))
-        if not isinstance(soil_strength, Mapping):
-            raise _einval(f"soil_strength: {soil_strength!r} is not a dict of "
-                          "precompression_stress's arguments", "soil_strength",
-                          str(soil_strength))
-        known = {"texture", "bulk_density", "water_content", "clay", "sand"}
-        extra = sorted(set(soil_strength) - known)
-        if extra:
-            raise _einval(f"soil_strength: unknown argument '{extra[0]}' (allowed: "
-                          f"{', '.join(sorted(known))})", "soil_strength", str(extra[0]))
-        S = precompression_stress_of(**soil_strength)
-        st = dict(soil_strength)
-        tex = st.get("texture")
-        soil = {"texture": TEXTURES_EU[_texture_class(tex) - 1] if tex is not None
-                else texture_eu_class(st["clay"], st["sand"]),
-                "bulk_density": parse_quantity(st["bulk_density"], "density"),
-                "water_content": parse_quantity(st["water_content"], "ratio")}
-        source = STRENGTH_SOURCE
+        horizons = soil_horizons(soil_strength)
+    elif S > 0.0:
+        horizons = soil_horizons(S)
+    soil = None
+    if horizons is not None and len(horizons) == 1 and horizons[0].texture is not None:
+        h = horizons[0]
+        soil = {"texture": h.texture, "bulk_density": h.bulk_density,
+                "water_content": h.water_content}
     if isinstance(concentration, bool) or not isinstance(concentration, (int, float, np.number)):
         raise _einval(f"concentration: {concentration!r} is not a number in (1, 20]",
                       "concentration", str(concentration))
@@ -491,9 +732,16 @@ def compaction_profile(tractor: TractorLike, depths=None,
     zc = ffi.from_buffer("double[]", z)
     C = CompactionProfile()
     C.z = z.copy()
-    C.precompression_stress = S if S > 0.0 else math.nan
-    C.strength_source = source
+    C.horizons = horizons
     C.soil_strength = soil
+    if horizons is None:
+        C.strength = np.full(nz, math.nan)
+        C.strength_source = ""
+    else:
+        C.strength = horizons.strength_at(z)  # InputError "z" below the last horizon
+        C.strength_source = horizons[0].source if len(horizons) == 1 else "horizons"
+    uniform = horizons is not None and bool(np.all(C.strength == C.strength[0]))
+    C.precompression_stress = float(C.strength[0]) if uniform else math.nan
     C.concentration = v
     for k, side in enumerate(("front", "rear")):
         sig = np.empty(nz)
@@ -501,12 +749,19 @@ def compaction_profile(tractor: TractorLike, depths=None,
         used = ffi.new("drawbar_contact_input *")
         err = new_error()
         rc = lib.drawbar_axle_compaction_profile(
-            tr.cdata, ref.cdata, k, po.table + k, 0.0, v, S, zc, nz,
+            tr.cdata, ref.cdata, k, po.table + k, 0.0, v, 0.0, zc, nz,
             ffi.from_buffer("double[]", sig), ffi.from_buffer("double[]", risk), used, err)
         if rc not in (lib.DRAWBAR_OK, lib.DRAWBAR_ERANGE):
             raise error_from(rc, err)
+        # each depth against its horizon's strength (S.9), the library's
+        overloaded = rc == lib.DRAWBAR_ERANGE
+        err = new_error()
+        rc = lib.drawbar_compaction_risk(horizons.cdata if horizons is not None else ffi.NULL,
+                                         zc, ffi.from_buffer("double[]", sig), nz,
+                                         ffi.from_buffer("double[]", risk), err)
+        if rc != lib.DRAWBAR_OK:
+            raise error_from(rc, err)
         setattr(C, "sigma_" + side, sig)
         setattr(C, "risk_" + side, risk)
-        setattr(C, side, CompactionAxle(used, tr, k, po.table[k].npoints > 0,
-                                        rc == lib.DRAWBAR_ERANGE))
+        setattr(C, side, CompactionAxle(used, tr, k, po.table[k].npoints > 0, overloaded))
     return C
