@@ -13,9 +13,8 @@ import pytest
 import drawbar
 
 TOP, SUB = 40e3, 90e3
-# 0.2, 0.3, ... 0.8 m exactly (i / 10: 0.3 is the double nearest 0.3, the
-# boundary below; the library's default depths are 0.2 + 0.1 i, whose
-# 0.30000000000000004 lies just below a boundary at 0.3 m)
+# 0.2, 0.3, ... 0.8 m, each the double nearest its tenth, as a boundary
+# "0.3m" is read
 DEPTHS = np.arange(2, 9) / 10
 
 
@@ -37,6 +36,15 @@ def test_two_horizons_by_hand():
     # the same as one strength per depth: 0.4 m against 90 kPa alone
     G = drawbar.compaction_profile("maxxum-115", depths=0.4, precompression_stress=SUB)
     assert C.risk_rear[2] == G.risk_rear[0]
+
+
+def test_default_depths_on_a_boundary():
+    """The default depths are the tenths a boundary is written in: with a
+    topsoil to 0.3 m the default 0.3 m row is the topsoil's (it failed
+    while the library computed 0.2 + 0.1 * 1 = 0.30000000000000004)."""
+    C = drawbar.compaction_profile("maxxum-115", soil_strength="0.3m:40kPa,90kPa")
+    assert C.z.tolist() == DEPTHS.tolist()
+    assert C.strength.tolist() == [TOP, TOP, SUB, SUB, SUB, SUB, SUB]
 
 
 def test_estimated_subsoil_by_hand():
