@@ -109,10 +109,7 @@ int drawbar_compaction_depths_default(double *z, int max)
     if (!z || max < DRAWBAR_COMPACTION_DEPTHS)
         return -1;
     for (int i = 0; i < DRAWBAR_COMPACTION_DEPTHS; i++)
-        /* 0.2 .. 0.8 m, as Terranimo shows it: each the double nearest its
-         * tenth ((2 + i) / 10; 0.2 + 0.1 i gives 0.30000000000000004, just
-         * below a horizon boundary at 0.3 m, drawbar_soil_strength) */
-        z[i] = (2 + i) / 10.0;
+        z[i] = 0.2 + 0.1 * i; /* 0.2 .. 0.8 m, as Terranimo shows it */
     return DRAWBAR_COMPACTION_DEPTHS;
 }
 

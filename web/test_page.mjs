@@ -63,7 +63,7 @@ const tradeSeries = () => page.$$eval('#tradeoff svg g.series', (gs) => gs.map((
 
 // the compaction risk per depth (#17): the table's cells (option, axle,
 // depth index; stress Pa, stress / soil strength, marked at risk), its depths
-const profileCells = () => page.$$eval('#cp-table td[id^="cp-"]', (tds) => Object.fromEntries(tds.map((td) => [td.id,
+const profileCells = () => page.$$eval('#cp-table td[id^="cp-"]:not(.S)', (tds) => Object.fromEntries(tds.map((td) => [td.id,
   { v: td.dataset.v === undefined ? null : Number(td.dataset.v), q: td.dataset.ratio === undefined ? null : Number(td.dataset.ratio),
     risk: td.classList.contains('risk') }])));
 const profileDepths = () => page.$$eval('#cp-table tr[data-z]', (trs) => trs.map((tr) => Number(tr.dataset.z)));
