@@ -570,7 +570,6 @@ def _strength(precompression_stress: Union[None, float, str]) -> float:
     return S
 
 
-precompression_stress_of = precompression_stress  # compaction_profile's argument hides it
 
 
 def compaction_profile(tractor: TractorLike, depths=None,
