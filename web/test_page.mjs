@@ -276,6 +276,9 @@ async function checkHorizons() {
       }));
     });
     ok(agree, `${label}: the profile of ${pOpts.join(', ')}, each depth's stress and '*' = drawbar ballast --soil-strength ${spec} --profile`);
+    const lis = await page.$$eval('#cp-risk li', (ls) => ls.map((l) => l.textContent));
+    const cliLis = ptxt.split('\n').filter((l) => /^    \S/.test(l)).map((l) => l.trim());
+    ok(lis.length > 0 && lis.join('|') === cliLis.join('|'), `${label}: the depths at risk "${lis.join('; ')}" = drawbar ballast --soil-strength --profile's`);
     // every depth: risk = stress / that depth's strength (the table's column)
     const all = Object.entries(cells).map(([k, x]) => [Number(k.split('-').pop()), x]);
     ok(all.every(([i, x]) => rel(x.q, x.v / Sz[i]) < 1e-12 && x.risk === (x.q > 1)), `${label}: every cell's risk = stress / the strength of its depth's layer (${Sz.map((v) => v / 1e3).join(', ')} kPa)`);
@@ -295,6 +298,12 @@ async function checkHorizons() {
     ok((await text('#cp-risk')).includes('topsoil 40.0 kPa down to 0.3 m, subsoil 90.0 kPa below') && (await text('#strength-note')).includes('90.0 kPa, is the subsoil stress limit'),
       `the notes name the layers: "${(await text('#cp-risk')).slice(0, 140)}..."`);
     ok(await page.$eval('#max_sigma', (e) => e.disabled) && (await text('#max_sigma-help')).includes('strength at 0.5 m'), 'two layers: the ballast options\' limit field is the strength at 0.5 m (disabled, says so)');
+    // state in the URL: a reload keeps the two layers and their strengths
+    const url = page.url();
+    await page.goto('about:blank');
+    await page.goto(url);
+    await page.waitForFunction(() => window.drawbarReady === true);
+    ok(await page.isChecked('#layered') && (await strengthCells()).join() === Sz.join(), `state in the URL: a reload keeps the topsoil and subsoil (${(await strengthCells()).map((v) => v / 1e3).join(', ')} kPa)`);
     await page.locator('#strength-box').screenshot({ path: path.join(art, 'horizons-box-1280.png') });
     await page.locator('#compaction').screenshot({ path: path.join(art, 'horizons-table-1280.png') });
     await page.locator('.profile-wrap').screenshot({ path: path.join(art, 'horizons-1280.png') });

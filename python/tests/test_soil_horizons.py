@@ -141,3 +141,4 @@ def test_equals_the_cli(cli, spec):
         # the strength behind the CLI's risk: its sigma / risk, to its digits
         S = float(r["sigma_rear_kPa"]) / float(r["risk_rear"]) * 1e3
         assert S == pytest.approx(C.strength[i], rel=2e-5)
+        assert float(r["strength_kPa"]) * 1e3 == pytest.approx(C.strength[i], rel=6e-6)
