@@ -356,7 +356,7 @@ def soil_horizons(spec) -> SoilHorizons:
     """The soil's strength per horizon (topsoil, subsoil, ...), as the
     library reads it (``drawbar_soil_strength_parse`` or
     ``drawbar_soil_strength_add`` / ``_add_estimate``, then
-    ``drawbar_soil_strength_check``; doc/model.md section 16): pass it, or
+    ``drawbar_soil_strength_check``; doc/model.md (S.16)): pass it, or
     its ``spec``, as ``soil_strength`` of :func:`compaction_profile`.
 
     Parameters

@@ -1,5 +1,5 @@
 """drawbar.soil_horizons and compaction_profile(soil_strength=<horizons>)
-(#17, doc/model.md section 16): the soil's strength per horizon (a topsoil
+(#17, doc/model.md (S.16)): the soil's strength per horizon (a topsoil
 and a subsoil), each depth's risk its stress over its own horizon's
 strength (S.9), a depth on a boundary in the horizon above.  Expected
 strengths are hand arithmetic (given values, or Saffih-Hdadi et al. 2009's
