@@ -255,7 +255,7 @@ typedef struct {
  * and bo->tyre_table; max_subsoil_stress into the sigma_max of both
  * (depth and concentration keep their defaults), or soil_strength's
  * strength at the limit's default depth (drawbar_stress_limit_from_strength;
- * none when its horizons end above that depth).  The caller's own
+ * the reader refuses horizons that end above that depth).  The caller's own
  * settings (command-line options) go over these. */
 DRAWBAR_API void drawbar_ballast_file_options(const drawbar_ballast_file *b,
                                               drawbar_ballast_options *bo,

@@ -3,6 +3,7 @@
  * `drawbar ballast`), the options it gives, and tyre load/inflation
  * tables (see drawbar_io.h).
  */
+#include <stdio.h>
 #include <string.h>
 
 #include "io_internal.h"
@@ -133,6 +134,17 @@ static int strength_key(drawbar_ballast_file *b, const char *file,
     drawbar_error e = DRAWBAR_ERROR_INIT;
     if (drawbar_soil_strength_parse(value, &b->soil_strength, &e))
         return ballast_error(err, file, line, key, value, e.message);
+    /* the advice's limit is the strength at its depth: the horizons must
+     * reach it (drawbar_ballast_file_options would otherwise have none) */
+    drawbar_stress_limit lim;
+    drawbar_stress_limit_default(&lim);
+    if (drawbar_stress_limit_from_strength(&lim, &b->soil_strength, &e)) {
+        char msg[sizeof e.message + 80];
+        snprintf(msg, sizeof msg,
+                 "the horizons end above the advice's stress depth %g m: %s",
+                 lim.z, e.message);
+        return ballast_error(err, file, line, key, value, msg);
+    }
     b->has_soil_strength = 1;
     return DRAWBAR_OK;
 }
@@ -209,7 +221,8 @@ void drawbar_ballast_file_options(const drawbar_ballast_file *b,
             po->table[k] = b->tyre_table[k];
     if (b->has_max_subsoil_stress)
         bo->stress.sigma_max = po->stress.sigma_max = b->max_subsoil_stress;
-    /* the strength at the limit's depth (none when the horizons end above) */
+    /* the strength at the limit's depth (the reader checked that the
+     * horizons reach it) */
     if (b->has_soil_strength
         && drawbar_stress_limit_from_strength(&bo->stress, &b->soil_strength,
                                               NULL) == DRAWBAR_OK)

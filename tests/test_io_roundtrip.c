@@ -256,31 +256,33 @@ static void test_ballast_file_options(void **state)
 
     /* soil_strength: the limit is the strength at the default depth 0.5 m
      * (the horizon 0.3 .. 0.6 m, 70 kPa: on neither boundary); horizons
-     * ending above 0.5 m give no limit; with max_subsoil_stress an error */
+     * ending above 0.5 m (no limit there), with max_subsoil_stress, or out
+     * of order: errors */
     static const char *const strength[] = {
         "soil_strength = 0.3m:40kPa, 0.6m:70kPa, 110kPa\n",
-        "soil_strength = 0.3m:40kPa\n",
         "max_subsoil_stress = 80 kPa\nsoil_strength = 40kPa\n",
         "soil_strength = 40kPa\nmax_subsoil_stress = 80 kPa\n",
-        "soil_strength = 0.3m:40kPa,0.2m:60kPa\n"};
-    const double limit[2] = {70e3, 0.0};
+        "soil_strength = 0.3m:40kPa,0.2m:60kPa\n",
+        "soil_strength = 0.3m:40kPa\n"};
+    static const char *const why[5] = {
+        NULL, "not both", "not both", "horizon 2 ('0.2m:60kPa')",
+        "the horizons end above the advice's stress depth 0.5 m"};
     for (int i = 0; i < 5; i++) {
         char text[1024];
         snprintf(text, sizeof text, "%s[ballast]\n%s", GOOD_TRACTOR_B, strength[i]);
         drawbar_error e = DRAWBAR_ERROR_INIT;
         int rc = drawbar_tractor_file_read_buffer(text, strlen(text), "s.ini", &tf, &e);
-        if (i >= 2) {
+        if (i >= 1) {
             assert_int_equal(rc, DRAWBAR_EINVAL);
-            assert_int_equal(e.line, i == 4 ? 15 : 16);
-            assert_string_equal(e.key, i == 3 ? "max_subsoil_stress" : "soil_strength");
-            assert_non_null(strstr(e.message, i == 4 ? "horizon 2 ('0.2m:60kPa')"
-                                                     : "not both"));
+            assert_int_equal(e.line, i >= 3 ? 15 : 16);
+            assert_string_equal(e.key, i == 2 ? "max_subsoil_stress" : "soil_strength");
+            assert_non_null(strstr(e.message, why[i]));
             continue;
         }
         assert_int_equal(rc, DRAWBAR_OK);
         assert_true(tf.ballast.has_soil_strength);
         drawbar_ballast_file_options(&tf.ballast, &bo, &po);
-        assert_true(bo.stress.sigma_max == limit[i] && po.stress.sigma_max == limit[i]);
+        assert_true(bo.stress.sigma_max == 70e3 && po.stress.sigma_max == 70e3);
     }
 }
 
