@@ -8,8 +8,14 @@
  * a heap buffer of exactly that size, so that ASan sees any write past
  * it), the rest is the text.
  *
+ * The same text is also read as a soil strength per horizon
+ * (drawbar_soil_strength_parse, "0.3m:40kPa,fine:1.5g/cm3:20%").
+ *
  * Properties: a value accepted is finite; a rejected one leaves a
- * NUL-terminated message inside the buffer, non-empty when there is room.
+ * NUL-terminated message inside the buffer, non-empty when there is room;
+ * a strength accepted passes drawbar_soil_strength_check, and its text
+ * (drawbar_soil_strength_format) reads back to the same horizons, bit for
+ * bit.
  */
 #include "fuzz_common.h"
 
@@ -27,6 +33,31 @@ static void check_message(int rc, const drawbar_error *err)
         return;
     FUZZ_ASSERT(err->status == rc);
     FUZZ_ASSERT(fuzz_message_ok(err->message, sizeof err->message));
+}
+
+/* The text as a soil strength per horizon: accepted ones are valid and
+ * round-trip through their text. */
+static void check_strength(const char *text, drawbar_error *err)
+{
+    drawbar_soil_strength s, back;
+    int rc = drawbar_soil_strength_parse(text, &s, err);
+    FUZZ_ASSERT(rc == DRAWBAR_OK || rc == DRAWBAR_EINVAL);
+    if (err)
+        check_message(rc, err);
+    if (rc != DRAWBAR_OK)
+        return;
+    FUZZ_ASSERT(drawbar_soil_strength_check(&s, NULL) == DRAWBAR_OK);
+    char buf[DRAWBAR_SOIL_STRENGTH_TEXT_MAX];
+    int n = drawbar_soil_strength_format(&s, buf, sizeof buf);
+    FUZZ_ASSERT(n > 0 && (size_t)n < sizeof buf);
+    FUZZ_ASSERT(drawbar_soil_strength_parse(buf, &back, NULL) == DRAWBAR_OK);
+    FUZZ_ASSERT(back.n == s.n);
+    for (int i = 0; i < s.n; i++)
+        FUZZ_ASSERT(back.h[i].bottom == s.h[i].bottom
+                    && back.h[i].sigma_pc == s.h[i].sigma_pc
+                    && back.h[i].texture == s.h[i].texture
+                    && back.h[i].rho_d == s.h[i].rho_d
+                    && back.h[i].w == s.h[i].w);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -56,6 +87,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_ASSERT(isfinite(F));
     if (err)
         check_message(rc, err);
+    check_strength(text, err);
     free(text);
     return 0;
 }

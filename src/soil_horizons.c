@@ -350,24 +350,33 @@ int drawbar_soil_strength_parse(const char *text, drawbar_soil_strength *s,
     return DRAWBAR_OK;
 }
 
-/* x (SI) in unit (scale: SI per unit) with the fewest digits that the
- * units module reads back to x, bit for bit, appended to buf at *k. */
+/* The shortest "%.*g" + unit text of x / scale that the units module
+ * reads back to x, bit for bit, into t (plain decimals before exponents);
+ * 0 when none does (the division by scale need not be exact). */
+static int shortest(char *t, size_t n, double x, double scale,
+                    const char *unit, const char *dim)
+{
+    for (int any = 0; any < 2; any++)
+        for (int p = 1; p <= 17; p++) {
+            double y;
+            snprintf(t, n, "%.*g%s", p, x / scale, unit);
+            if ((any || !strchr(t, 'e'))
+                && dbi_quantity_parse(t, dim, &y, NULL, 0) == 0 && y == x)
+                return 1;
+        }
+    return 0;
+}
+
+/* x (SI) in unit (scale: SI per unit) with the fewest digits that read
+ * back to x, else in the SI unit si_unit (scale 1: %.17g reads back),
+ * appended to buf at *k. */
 static void exact(char *buf, size_t len, size_t *k, double x, double scale,
-                  const char *unit, const char *dim)
+                  const char *unit, const char *si_unit, const char *dim)
 {
     char t[64];
-    int found = 0;
-    /* a plain decimal first ("20%", not "2e+01%"), an exponent only when
-     * no plain one reads back */
-    for (int any = 0; any < 2 && !found; any++)
-        for (int p = 1; p <= 17 && !found; p++) {
-            double y;
-            snprintf(t, sizeof t, "%.*g%s", p, x / scale, unit);
-            found = (any || !strchr(t, 'e'))
-                    && dbi_quantity_parse(t, dim, &y, NULL, 0) == 0 && y == x;
-        }
-    if (!found) /* cannot happen for a finite x: %.17g reads back */
-        snprintf(t, sizeof t, "%.17g%s", x / scale, unit);
+    if (!shortest(t, sizeof t, x, scale, unit, dim)
+        && !shortest(t, sizeof t, x, 1.0, si_unit, dim))
+        snprintf(t, sizeof t, "%.17g%s", x, si_unit);
     int w = snprintf(buf + *k, *k < len ? len - *k : 0, "%s", t);
     *k += (size_t)(w > 0 ? w : 0);
 }
@@ -392,11 +401,11 @@ int drawbar_soil_strength_format(const drawbar_soil_strength *s, char *buf,
         if (i)
             lit(buf, len, &k, ",");
         if (h->bottom > 0.0) {
-            exact(buf, len, &k, h->bottom, 1.0, "m", "length");
+            exact(buf, len, &k, h->bottom, 1.0, "m", "m", "length");
             lit(buf, len, &k, ":");
         }
         if (!h->texture) {
-            exact(buf, len, &k, h->sigma_pc, 1e3, "kPa", "pressure");
+            exact(buf, len, &k, h->sigma_pc, 1e3, "kPa", "Pa", "pressure");
             continue;
         }
         char name[32];
@@ -406,9 +415,9 @@ int drawbar_soil_strength_format(const drawbar_soil_strength *s, char *buf,
                 *c = '-';
         lit(buf, len, &k, name);
         lit(buf, len, &k, ":");
-        exact(buf, len, &k, h->rho_d, 1e3, "g/cm3", "density");
+        exact(buf, len, &k, h->rho_d, 1e3, "g/cm3", "kg/m3", "density");
         lit(buf, len, &k, ":");
-        exact(buf, len, &k, h->w, 0.01, "%", "ratio");
+        exact(buf, len, &k, h->w, 0.01, "%", "", "ratio");
     }
     if (k >= len) {
         if (len)

@@ -134,6 +134,9 @@ static void test_round_trip(void **state)
         {"300mm:0.4bar, 0.65m:0.8bar, 1.2m:123.456789kPa", NULL},
         {"0.1m:10kPa,0.2m:20kPa,0.3m:30kPa,0.4m:40kPa,0.5m:50kPa,0.6m:60kPa,"
          "0.7m:70kPa,80kPa", NULL}, /* DRAWBAR_HORIZONS_MAX */
+        /* no kPa text of 6.2e-61 Pa reads back (6.2000000000000005e-64 kPa
+         * times 1e3 is not it): the SI unit (a fuzz find) */
+        {"62e-62", "6.2e-61Pa"},
     };
     for (size_t k = 0; k < sizeof specs / sizeof specs[0]; k++) {
         drawbar_soil_strength a = parsed(specs[k].in), b;
