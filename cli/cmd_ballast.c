@@ -430,6 +430,20 @@ static const cli_opt ballast_opts[] = {
     CLI_VALUE("--depths", ballast_run, depths_arg),
 };
 
+/* Where the strength per horizon came from, for its errors. */
+static const char *strength_source(const ballast_run *R)
+{
+    return R->lim_from == LIM_LIST ? "--soil-strength"
+                                   : "[ballast] soil_strength";
+}
+
+/* The library's message of a depth outside the horizons, without its
+ * "z: " key prefix (the option names the depth). */
+static const char *depth_message(const drawbar_error *e)
+{
+    return e->message + (strncmp(e->message, "z: ", 3) ? 0 : 3);
+}
+
 /* --profile (or [ballast] profile = true; text only) and its --depths:
  * -1, else the exit status. */
 static int profile_options(void *state)
@@ -453,12 +467,7 @@ static int profile_options(void *state)
         double S;
         if (drawbar_soil_strength_at(&R->strength, R->pz[i], &S, &e))
             return cli_usage_error(&R->a, "--depths: %s: %s",
-                                   R->lim_from == LIM_LIST
-                                       ? "--soil-strength"
-                                       : "[ballast] soil_strength",
-                                   e.message
-                                       + (strncmp(e.message, "z: ", 3) ? 0
-                                                                       : 3));
+                                   strength_source(R), depth_message(&e));
     }
     return st;
 }
@@ -815,12 +824,7 @@ static int stress_options(void *state)
         if (drawbar_stress_limit_from_strength(&lim, &R->strength, &e))
             return cli_usage_error(&R->a, "%s: the advice's limit at the "
                                    "stress depth: %s",
-                                   R->lim_from == LIM_LIST
-                                       ? "--soil-strength"
-                                       : "[ballast] soil_strength",
-                                   e.message
-                                       + (strncmp(e.message, "z: ", 3) ? 0
-                                                                       : 3));
+                                   strength_source(R), depth_message(&e));
         R->sigma_max = lim.sigma_max;
     } else if (R->sigma_max > 0.0) { /* one strength at every depth */
         drawbar_error e = DRAWBAR_ERROR_INIT;
