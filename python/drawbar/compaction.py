@@ -30,16 +30,20 @@ STRENGTH_SOURCE = ("Saffih-Hdadi et al. (2009), Soil & Tillage Research 105, 96-
                    "a relation of surface layers")
 
 
-def _fraction(v, key: str) -> float:
-    """A mass fraction (0..1, or "22%") for the library to check."""
+def _quantity(v, dimension: str, key: str, what: str) -> float:
+    """v (SI number or text with a unit) in SI; an InputError naming key,
+    "KEY: V is not a WHAT" when v is neither."""
     try:
-        x = parse_quantity(v, "ratio")
+        return parse_quantity(v, dimension)
     except InputError as e:
         raise e._with(f"{key}: {e.message}", key, str(v)) from None
     except (TypeError, ValueError):
-        raise _einval(f"{key}: {v!r} is not a mass fraction (0..1, or '22%')", key,
-                      str(v)) from None
-    return x
+        raise _einval(f"{key}: {v!r} is not a {what}", key, str(v)) from None
+
+
+def _fraction(v, key: str) -> float:
+    """A mass fraction (0..1, or "22%") for the library to check."""
+    return _quantity(v, "ratio", key, "mass fraction (0..1, or '22%')")
 
 
 def _texture_class(texture: Union[str, int]) -> int:
@@ -176,12 +180,7 @@ def precompression_stress(texture: Union[None, str, int] = None,
                               ("water_content", water_content, "ratio", "kg/kg, or '22%'")):
         if v is None:
             raise _einval(f"{key}: needed ({unit})", key, "")
-        try:
-            values.append(parse_quantity(v, dim))
-        except InputError as e:
-            raise e._with(f"{key}: {e.message}", key, str(v)) from None
-        except (TypeError, ValueError):
-            raise _einval(f"{key}: {v!r} is not a number ({unit})", key, str(v)) from None
+        values.append(_quantity(v, dim, key, f"number ({unit})"))
     out = ffi.new("double *")
     err = new_error()
     rc = lib.drawbar_precompression_stress(cls, values[0], values[1], out, err)
@@ -254,13 +253,7 @@ def _bottom(v) -> float:
     if v is None:
         return 0.0
     key = "bottom"
-    try:
-        b = parse_quantity(v, "length")
-    except InputError as e:
-        raise e._with(f"{key}: {e.message}", key, str(v)) from None
-    except (TypeError, ValueError):
-        raise _einval(f"{key}: {v!r} is not a depth (m, or '30cm'; None: to any depth)",
-                      key, str(v)) from None
+    b = _quantity(v, "length", key, "depth (m, or '30cm'; None: to any depth)")
     if not b > 0.0:  # 0 would be the library's "without end": say so, not silently
         raise _einval(f"{key}: {v!r} is not a depth below the surface (> 0 m; None: to "
                       "any depth)", key, str(v))
@@ -314,15 +307,9 @@ def _strength_struct(spec) -> Any:
             cls, rho, w = _estimate_args(strength)
             rc = lib.drawbar_soil_strength_add_estimate(s, b, cls, rho, w, err)
         else:
-            key = "sigma_pc"
-            try:
-                S = parse_quantity(strength, "pressure")
-            except InputError as e:
-                raise e._with(f"{key}: {e.message}", key, str(strength)) from None
-            except (TypeError, ValueError):
-                raise _einval(f"{key}: {strength!r} is not a strength (Pa, '80kPa', or a "
-                              "dict of texture, bulk_density, water_content)", key,
-                              str(strength)) from None
+            S = _quantity(strength, "pressure", "sigma_pc",
+                          "strength (Pa, '80kPa', or a dict of texture, bulk_density, "
+                          "water_content)")
             rc = lib.drawbar_soil_strength_add(s, b, S, err)
         if rc != lib.DRAWBAR_OK:
             raise error_from(rc, err)
@@ -557,13 +544,7 @@ def _strength(precompression_stress: Union[None, float, str]) -> float:
     if precompression_stress is None:
         return 0.0
     key = "precompression_stress"
-    try:
-        S = parse_quantity(precompression_stress, "pressure")
-    except InputError as e:
-        raise e._with(f"{key}: {e.message}", key, str(precompression_stress)) from None
-    except (TypeError, ValueError):
-        raise _einval(f"{key}: {precompression_stress!r} is not a stress (Pa, or '80kPa')",
-                      key, str(precompression_stress)) from None
+    S = _quantity(precompression_stress, "pressure", key, "stress (Pa, or '80kPa')")
     if not (S > 0.0 and math.isfinite(S)):
         raise _einval(f"{key}: {S:g} Pa is not a stress > 0 (None: not known)", key,
                       str(precompression_stress))
