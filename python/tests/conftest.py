@@ -46,6 +46,18 @@ def same_as_printed(value: float, cell: str, rel: float = 1e-12) -> bool:
     return abs(a - b) <= rel * abs(b)
 
 
+def assert_profile_rows(rows, C, rel: float = 6e-6) -> None:
+    """`drawbar compaction --format csv` rows against a CompactionProfile C,
+    to the CLI's 6 printed digits: the depths, both wheels' stresses and
+    risks (a strength given)."""
+    assert len(rows) == len(C.z)
+    for i, r in enumerate(rows):
+        assert float(r["z_m"]) == pytest.approx(C.z[i], rel=1e-12)
+        for key, val in (("sigma_front_kPa", C.sigma_front[i] * 1e-3),
+                         ("sigma_rear_kPa", C.sigma_rear[i] * 1e-3),
+                         ("risk_front", C.risk_front[i]), ("risk_rear", C.risk_rear[i])):
+            assert float(r[key]) == pytest.approx(val, rel=rel)
+
 @pytest.fixture(scope="session")
 def cli():
     if not os.access(EXE, os.X_OK):

@@ -231,7 +231,7 @@ def test_equals_the_cli(cli, tractor, sets):
     """The package and ``drawbar compaction --format csv`` give the same
     profile (the CLI prints 6 significant digits), with a pressure set by
     the CLI's --set and by Tractor.with_ alike."""
-    from conftest import read_csv
+    from conftest import assert_profile_rows, read_csv
     args = ["compaction", "--tractor", tractor, "--precompression-stress", "80kPa",
             "--format", "csv"]
     t = drawbar.Tractor.preset(tractor)
@@ -240,10 +240,4 @@ def test_equals_the_cli(cli, tractor, sets):
         t = t.with_(tyre_pressure_rear=0.9e5)
     rows = read_csv(cli(*args))
     C = drawbar.compaction_profile(t, precompression_stress="80kPa")
-    assert len(rows) == len(C.z)
-    for i, r in enumerate(rows):
-        assert float(r["z_m"]) == pytest.approx(C.z[i], rel=1e-12)
-        for key, val in (("sigma_front_kPa", C.sigma_front[i] * 1e-3),
-                         ("sigma_rear_kPa", C.sigma_rear[i] * 1e-3),
-                         ("risk_front", C.risk_front[i]), ("risk_rear", C.risk_rear[i])):
-            assert float(r[key]) == pytest.approx(val, rel=6e-6)
+    assert_profile_rows(rows, C)

@@ -128,16 +128,13 @@ def test_equals_the_cli(cli, spec):
     """compaction_profile(soil_strength=TEXT) and ``drawbar compaction
     --soil-strength TEXT --format csv`` give the same risk per depth (the
     CLI prints 6 significant digits), at depths on and off the boundary."""
-    from conftest import read_csv
+    from conftest import assert_profile_rows, read_csv
     depths = "0.2,0.3,0.4,0.5,0.6"
     rows = read_csv(cli("compaction", "--tractor", "maxxum-115", "--soil-strength", spec,
                         "--depths", depths, "--format", "csv"))
     C = drawbar.compaction_profile("maxxum-115", [0.2, 0.3, 0.4, 0.5, 0.6], soil_strength=spec)
-    assert len(rows) == len(C.z)
+    assert_profile_rows(rows, C)
     for i, r in enumerate(rows):
-        assert float(r["sigma_rear_kPa"]) == pytest.approx(C.sigma_rear[i] * 1e-3, rel=6e-6)
-        assert float(r["risk_front"]) == pytest.approx(C.risk_front[i], rel=6e-6)
-        assert float(r["risk_rear"]) == pytest.approx(C.risk_rear[i], rel=6e-6)
         # the strength behind the CLI's risk: its sigma / risk, to its digits
         S = float(r["sigma_rear_kPa"]) / float(r["risk_rear"]) * 1e3
         assert S == pytest.approx(C.strength[i], rel=2e-5)

@@ -160,16 +160,13 @@ def test_profile_equals_the_cli(cli, texture, bd, w):
     """compaction_profile(soil_strength=...) and ``drawbar compaction
     --texture-eu ... --format csv`` give the same risk per depth (the CLI
     prints 6 significant digits): the same estimate of the same soil."""
-    from conftest import read_csv
+    from conftest import assert_profile_rows, read_csv
     rows = read_csv(cli("compaction", "--tractor", "maxxum-115", "--texture-eu", texture,
                         "--bulk-density", bd, "--water-content", w, "--format", "csv"))
     C = drawbar.compaction_profile("maxxum-115", soil_strength=dict(
         texture=texture, bulk_density=bd, water_content=w))
-    assert len(rows) == len(C.z)
+    assert_profile_rows(rows, C)
     for i, r in enumerate(rows):
-        assert float(r["sigma_rear_kPa"]) == pytest.approx(C.sigma_rear[i] * 1e-3, rel=6e-6)
-        assert float(r["risk_front"]) == pytest.approx(C.risk_front[i], rel=6e-6)
-        assert float(r["risk_rear"]) == pytest.approx(C.risk_rear[i], rel=6e-6)
         # the strength behind the CLI's risk: its sigma / risk, to its digits
         S = float(r["sigma_rear_kPa"]) / float(r["risk_rear"]) * 1e3
         assert S == pytest.approx(C.precompression_stress, rel=2e-5)
